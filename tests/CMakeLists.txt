@@ -1,0 +1,42 @@
+find_package(doctest 2.4 REQUIRED CONFIG)
+include(doctest)   # doctest_discover_tests
+
+# One doctest main, shared by every test executable.
+add_library(shaken_test_main OBJECT main.cpp)
+target_link_libraries(shaken_test_main PUBLIC shaken::shaken doctest::doctest shaken_warnings)
+
+# shaken_add_tests(<name> LABEL <label> SOURCES <files...>)
+# One executable per library folder; ctest sees one test per doctest case, named
+# "<label>/<case>" and labelled <label> (use label `validation` for long physics runs).
+function(shaken_add_tests name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE shaken_test_main shaken::shaken doctest::doctest
+                                        shaken_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+# Every public header compiles on its own (one generated translation unit per header).
+file(GLOB_RECURSE _headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+     CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/shaken/*.hpp)
+set(_tus)
+foreach(h IN LISTS _headers)
+  string(MAKE_C_IDENTIFIER ${h} id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/selfcontained/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${h}>\n#include <${h}>\n")
+  list(APPEND _tus ${tu})
+endforeach()
+add_library(shaken_header_check OBJECT ${_tus})
+target_link_libraries(shaken_header_check PRIVATE shaken::shaken shaken_warnings)
+
+foreach(dir core md hydro analysis io cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(compile)
+add_subdirectory(downstream)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/CMakeLists.txt)
+  add_subdirectory(validation)
+endif()
