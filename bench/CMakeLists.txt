@@ -12,3 +12,10 @@ function(shaken_add_benchmark name)
 endfunction()
 
 shaken_add_benchmark(bench_core bench_core.cpp)
+
+# Each library area adds its benchmark programs in its own folder.
+foreach(dir md hydro analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
