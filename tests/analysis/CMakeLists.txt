@@ -1,0 +1,2 @@
+shaken_add_tests(analysis_tests LABEL analysis
+  SOURCES test_spectrum.cpp test_zmax.cpp test_profile.cpp test_phase_average.cpp)
