@@ -16,6 +16,10 @@
 [[maybe_unused]] static shaken::Layer<4> l{};
 #elif defined(SHAKEN_CASE_dim_negative_up)
 [[maybe_unused]] static auto v = shaken::up<-1>();
+#elif defined(SHAKEN_CASE_hydro_rods_model)
+// physics.md 3.6: no continuum transport model for d = 1 rods.
+#include "shaken/hydro/model.hpp"
+[[maybe_unused]] static shaken::hydro::model::JenkinsRichman<1>::Params p;
 #else
 #error "no SHAKEN_CASE_<name> defined"
 #endif
