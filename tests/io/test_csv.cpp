@@ -37,6 +37,12 @@ TEST_CASE("malformed tables are refused with file, line and column") {
   CHECK_THROWS_WITH_AS(parse_csv("z,nu\n1,nan\n", "p.csv"),
                        doctest::Contains("'nan' is not a finite number"), IoError);
   CHECK_THROWS_WITH_AS(parse_csv("z,,nu\n", "p.csv"), doctest::Contains("empty column name"), IoError);
+  // Found by fuzzing: a header of carriage returns used to parse as a name that could not
+  // be written back.
+  CHECK_THROWS_WITH_AS(parse_csv("\r\r", "p.csv"), doctest::Contains("control character"), IoError);
+  Table bad;
+  bad.add("a\tb", {1.0});
+  CHECK_THROWS_AS(to_csv(bad), std::invalid_argument);
   CHECK_THROWS_WITH_AS(parse_csv("z\n1\n").column("nu"), "shaken: table has no column 'nu'", IoError);
   CHECK_THROWS_AS(read_csv("/nonexistent/dir/x.csv"), IoError);
   // Comments and blank lines are skipped; CRLF is accepted.

@@ -39,11 +39,21 @@ struct Table {
   }
 };
 
+/// A column name is non-empty and has no comma, quote, '#' at its start, or control
+/// character (so that it survives a round trip through a CSV header line).
+inline bool valid_column_name(std::string_view name) noexcept {
+  if (name.empty() || name.front() == '#') return false;
+  for (unsigned char c : name)
+    if (c < 0x20 || c == 0x7f || c == ',' || c == '"') return false;
+  return true;
+}
+
 inline std::string to_csv(const Table& t) {
   std::string out;
   for (std::size_t c = 0; c < t.names.size(); ++c) {
-    if (t.names[c].find_first_of(",\n\"") != std::string::npos)
-      throw std::invalid_argument("shaken: CSV column name '" + t.names[c] + "' has , or newline");
+    if (!valid_column_name(t.names[c]))
+      throw std::invalid_argument("shaken: invalid CSV column name '" + t.names[c] +
+                                  "' (empty, or with a comma, quote or control character)");
     out += (c ? "," : "") + t.names[c];
   }
   out += '\n';
@@ -90,6 +100,7 @@ inline Table parse_csv(std::string_view text, const std::string& source = "<csv>
     const auto e = line.find(',', b);
     std::string name(line.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b));
     if (name.empty()) throw fail("empty column name");
+    if (!valid_column_name(name)) throw fail("column name with a quote or control character");
     t.names.push_back(std::move(name));
     if (e == std::string_view::npos) break;
     b = e + 1;
