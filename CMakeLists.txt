@@ -31,14 +31,14 @@ target_compile_options(shaken_warnings INTERFACE -Wall -Wextra -Wpedantic
 if(PROJECT_IS_TOP_LEVEL)
   enable_testing()   # tests, the demo run and the benchmark run are all ctest tests
 endif()
+if(SHAKEN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(SHAKEN_BUILD_TESTS)
-  add_subdirectory(tests)
+  add_subdirectory(tests)   # after examples: tests/cli drives `shake`
 endif()
 if(SHAKEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
-endif()
-if(SHAKEN_BUILD_EXAMPLES)
-  add_subdirectory(examples)
 endif()
 
 # ------------------------------------------------------------------- install
