@@ -1,2 +1,8 @@
 # Granular hydrodynamics: unit tests (label hydro) and long physics checks (label validation).
+find_package(OpenMP)
 shaken_add_tests(hydro_model_tests LABEL hydro SOURCES test_model.cpp)
+shaken_add_tests(hydro_solver_tests LABEL hydro SOURCES test_solver.cpp)
+shaken_add_tests(hydro_physics_tests LABEL hydro
+  SOURCES test_haff.cpp test_hydrostatic.cpp test_sound.cpp)
+shaken_add_tests(hydro_dims_tests LABEL hydro SOURCES test_dims.cpp)
+shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation.cpp)

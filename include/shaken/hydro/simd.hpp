@@ -44,6 +44,7 @@ struct Io<double> {
   static double load(const double* p) noexcept { return *p; }
   static void store(double* p, double v) noexcept { *p = v; }
   static double reduce_max(double v) noexcept { return v; }
+  static double reduce_sum(double v) noexcept { return v; }
 };
 template <class A>
 struct Io<xsimd::batch<double, A>> {
@@ -58,6 +59,7 @@ struct Io<xsimd::batch<double, A>> {
     for (std::size_t i = 1; i < B::size; ++i) m = buf[i] > m ? buf[i] : m;
     return m;
   }
+  static double reduce_sum(const B& v) noexcept { return xsimd::hadd(v); }
 };
 
 template <class T>

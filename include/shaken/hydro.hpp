@@ -1,0 +1,7 @@
+#pragma once
+// shaken granular hydrodynamics: models, schemes (R) and (M), steppers, the solver.
+#include "shaken/hydro/grid.hpp"
+#include "shaken/hydro/model.hpp"
+#include "shaken/hydro/params.hpp"
+#include "shaken/hydro/reference.hpp"
+#include "shaken/hydro/solver.hpp"

@@ -1,0 +1,116 @@
+#pragma once
+// Uniform grid, solver state, outputs and diagnostics of the continuum solver.
+//
+// Layout: structure of arrays, one contiguous array per field, the vertical index k
+// fastest: linear index i = ((ix * ny) + iy) * nz + k (3-D), ix * nz + k (2-D), k (1-D).
+// Horizontal axes are periodic; the vertical axis (the last) is bounded by the plate
+// (z = 0) and the ceiling (z = L_z) in the plate frame.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "shaken/core/dim.hpp"
+#include "shaken/hydro/simd.hpp"
+
+namespace shaken::hydro {
+
+/// A uniform grid of GridDim axes; the last axis is vertical.
+template <int GridDim>
+  requires SpatialDimension<GridDim>
+struct Grid {
+  static constexpr int dim = GridDim;
+  static constexpr int vertical = GridDim - 1;
+  std::array<int, GridDim> count{};     ///< points per axis (nz last)
+  std::array<double, GridDim> spacing{};  ///< Δx[, Δy], Δz
+  double z0 = 0.0;  ///< height of the first vertical point (0: nodes on the walls)
+
+  int nz() const noexcept { return count[vertical]; }
+  double dz() const noexcept { return spacing[vertical]; }
+  /// Number of columns (product of the horizontal counts; 1 in 1-D).
+  std::size_t columns() const noexcept {
+    std::size_t c = 1;
+    for (int a = 0; a < vertical; ++a) c *= static_cast<std::size_t>(count[a]);
+    return c;
+  }
+  std::size_t size() const noexcept { return columns() * static_cast<std::size_t>(nz()); }
+  /// Stride of axis a in the linear index.
+  std::size_t stride(int a) const noexcept {
+    std::size_t s = 1;
+    for (int b = GridDim - 1; b > a; --b) s *= static_cast<std::size_t>(count[b]);
+    return s;
+  }
+  double z(int k) const noexcept { return z0 + k * dz(); }
+  /// Base index of the column with horizontal indices h (periodically wrapped).
+  std::size_t column_base(std::array<int, (GridDim > 1 ? GridDim - 1 : 1)> h) const noexcept {
+    std::size_t c = 0;
+    for (int a = 0; a < vertical; ++a) {
+      int v = h[a] % count[a];
+      if (v < 0) v += count[a];
+      c = c * static_cast<std::size_t>(count[a]) + static_cast<std::size_t>(v);
+    }
+    return c * static_cast<std::size_t>(nz());
+  }
+};
+
+/// Field indices: 0 = n, 1..GridDim = velocity components (GridDim = vertical),
+/// GridDim + 1 = T for primitive storage; for conservative storage (scheme M) the same
+/// slots hold n, n u_a and the total energy density E = n (|u|²/2 + c_v T).
+template <int GridDim>
+struct FieldIndex {
+  static constexpr int n = 0;
+  static constexpr int u0 = 1;
+  static constexpr int uz = GridDim;
+  static constexpr int T = GridDim + 1;
+  static constexpr int count = GridDim + 2;
+};
+
+/// Everything needed to continue a run bit for bit (checkpoint/resume).
+template <int GridDim>
+struct State {
+  std::array<Array, GridDim + 2> fields;  ///< see FieldIndex (primitive for R, conserved for M)
+  double time = 0.0;                      ///< t
+  double dt = 0.0;                        ///< controller's current Δt (R) / last stable Δt (M)
+  std::uint64_t steps = 0;                ///< completed time steps
+  double mass_target = 0.0;               ///< total mass the (R) renormalisation restores
+  double plate_stress_integral = 0.0;     ///< ∫ <Π_zz>(plate) dt since the last reset
+  double ceiling_stress_integral = 0.0;   ///< ∫ <Π_zz>(ceiling) dt since the last reset
+  double stress_time = 0.0;               ///< length of that integration window
+};
+
+/// Horizontally averaged profiles on the native vertical points z_k = z0 + k dz, plate
+/// frame. ν and n are plain means, T and u_z density-weighted (Σ n T / Σ n).
+struct HorizontalProfile {
+  double dz = 0.0;
+  std::vector<double> n, nu, T, uz;
+  double time = 0.0;
+  double plate_z = 0.0;  ///< plate position z_p(t) in the lab frame (0 without shaking)
+  double z0 = 0.0;       ///< height of the first point (0 for scheme R, dz/2 for scheme M)
+};
+
+/// Horizontally averaged compressive normal stress Π_zz = p - τ_zz at the walls.
+struct WallStress {
+  double plate = 0.0;
+  double ceiling = 0.0;
+};
+
+/// Where and when something went wrong (or a safeguard acted).
+struct Event {
+  std::uint64_t count = 0;  ///< number of steps (or cells, for floors) affected
+  double first_time = std::numeric_limits<double>::quiet_NaN();
+  std::size_t first_cell = 0;  ///< linear index (see Grid)
+};
+
+struct Diagnostics {
+  Event non_finite;        ///< NaN or inf in a field: the run is dead
+  int non_finite_field = -1;
+  Event negative_T;        ///< steps on which T < 0 was clipped (triggers emergency smoothing)
+  Event density_floor;     ///< cells raised to the density floor (counted per cell and step)
+  double last_mass_correction = 0.0;  ///< M - M_num before the last (R) renormalisation
+  double max_abs_mass_correction = 0.0;
+};
+
+}  // namespace shaken::hydro

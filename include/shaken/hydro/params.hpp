@@ -1,0 +1,105 @@
+#pragma once
+// Parameters of the continuum solver. Defaults reproduce the reference study (physics.md
+// §1.1, §4.1-§4.6): column mass 4.7748 σ⁻², L_z = 320, Δz = 0.25 (1281 nodes),
+// Δx = Δy = 2 over a 22σ box, e = 0.9, start at f t₀ = -1/4.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "shaken/core/shaking.hpp"
+
+namespace shaken::hydro {
+
+/// §4.6: the tanh layer (seeded noise when `noise`), u_z = -0.3, T = 0.02, renormalised
+/// to the column mass.
+struct InitialLayer {
+  std::optional<bool> noise;  ///< default: on for 2-D/3-D grids, off for the 1-D column
+  double uz = -0.3;
+  double T = 0.02;
+};
+/// A uniform state at rest or in uniform motion; the mass target is its own mass.
+struct InitialUniform {
+  double n = 0.1;
+  double T = 1.0;
+  double uz = 0.0;
+};
+/// A vertical profile (e.g. from MD), linearly interpolated onto the grid and applied to
+/// every column; constant extrapolation beyond the table. The mass target is the
+/// interpolated profile's own mass unless `renormalise` (then: the column mass).
+struct InitialTable {
+  std::vector<double> z, n, T, uz;  ///< uz may be empty (= 0)
+  bool renormalise = false;
+};
+using Initial = std::variant<InitialLayer, InitialUniform, InitialTable>;
+
+/// Controls of the reference scheme (R): the adaptive Euler step of §4.3 and the
+/// stabilisation of §4.4. Defaults are [RC]'s values.
+struct ReferenceControls {
+  double dt_initial = 1e-5;
+  double dt_min = 1e-5;      ///< lower clamp of the target
+  double dt_max = 2e-3;      ///< cap
+  double dt_growth = 2.5e-6; ///< additive growth per step
+  double c_diffusive = 1.5;  ///< Δt_D = c Δ²/max(κ/n, λ/n, μ/n)
+  double c_advective = 0.02; ///< Δt_A = c Δ/max|u_a|
+  double c_cooling = 0.3;    ///< Δt_γ = c/(γ₀ max G√T)
+  bool smoothing = true;     ///< low-density smoothing s = exp(-200 n)
+  double smoothing_rate = 200.0;
+  bool renormalise_mass = true;
+  double density_floor = 1e-5;
+  double temperature_clip = 1e-10;
+};
+
+/// Controls of the finite-volume scheme (M).
+enum class Limiter { minmod, van_leer, monotonized_central };
+enum class RiemannFlux { hll, rusanov };
+struct MusclControls {
+  Limiter limiter = Limiter::monotonized_central;
+  RiemannFlux flux = RiemannFlux::hll;
+  double cfl = 0.4;          ///< advective (sound-speed) Courant number
+  double c_diffusive = 0.2;  ///< Δt_D = c Δ²/max((κ/c_v)/n, (4μ/3+λ)/n)
+  double c_cooling = 0.3;    ///< Δt_γ = c / max((γ/(c_v n))/T)
+  double dt_max = 2e-3;
+  bool smoothing = false;    ///< optional low-density smoothing of u and T (as in R)
+  double smoothing_rate = 200.0;
+  double density_floor = 1e-5;
+  double temperature_floor = 1e-10;
+};
+
+template <int GridDim, class Model>
+struct Params {
+  /// Plate shaking; nullopt means a static plate with gravity `g` (tests).
+  std::optional<Shaking> shaking;
+  double g = 1.0;                 ///< gravity (g_eff = g + Γ g cos ωt)
+  double column_mass = 4.7748;    ///< M = N/(Lx Ly) (σ⁻²)
+  double Lz = 320.0;              ///< plate-to-ceiling distance
+  double dz = 0.25;
+  std::array<double, GridDim - 1> box = filled(22.0);
+  std::array<double, GridDim - 1> dx = filled(2.0);
+  typename Model::Params model{};
+  std::uint64_t seed = 1;
+  double ft0 = -0.25;             ///< start time in cycles (t₀ = ft₀/f; 0 without shaking)
+  Initial initial = InitialLayer{};
+  ReferenceControls reference{};
+  MusclControls muscl{};
+  int threads = 0;                ///< OpenMP threads over columns (0: runtime default)
+  bool stop_on_fault = true;      ///< throw SolverFault on NaN/inf
+
+  static constexpr std::array<double, GridDim - 1> filled(double v) {
+    std::array<double, GridDim - 1> a{};
+    for (auto& x : a) x = v;
+    return a;
+  }
+};
+
+/// A run that cannot continue (non-finite fields, runaway mass).
+class SolverFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace shaken::hydro

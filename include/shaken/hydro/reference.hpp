@@ -1,0 +1,564 @@
+#pragma once
+// Scheme (R): the reference scheme reconstructed from [RC] (physics.md §4.2-§4.5).
+// Collocated nodes on both walls, primitive variables (n, u, T), centred second-order
+// differences (one-sided at the walls), second-order terms in flux form with the same
+// operator applied twice, forward Euler with the adaptive step of §4.3, and the
+// stabilisation of §4.4 in [RC]'s order. The pressure gradient uses the current p (the
+// [RC] lag is not reproduced, §7.6).
+//
+// Kernels are written once on a number type T and run on xsimd batches along z in the
+// interior of each column (the hot loop) and on double at the wall nodes and tails; the
+// `Simd = false` instantiation runs everything on double (the scalar path for checking).
+//
+// One step = two fused passes over the grid:
+//   A: closures p, μ, λ, κ, γ; velocity and temperature gradients; τ_ab, q_a, the energy
+//      source -p∇·u + τ:∇u - γ; time-step reductions.
+//   B: divergences of τ and q, ∇p, advection; forward-Euler update into the second buffer.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "shaken/hydro/detail/common.hpp"
+#include "shaken/hydro/grid.hpp"
+#include "shaken/hydro/model.hpp"
+#include "shaken/hydro/params.hpp"
+#include "shaken/hydro/simd.hpp"
+
+namespace shaken::hydro {
+
+namespace step {
+/// Forward Euler with the adaptive step of physics.md §4.3 (scheme R).
+struct AdaptiveEuler {
+  static constexpr int stages = 1;
+};
+/// Shu–Osher strong-stability-preserving Runge–Kutta schemes (scheme M).
+struct SspRk1 {
+  static constexpr int stages = 1;
+};
+struct SspRk2 {
+  static constexpr int stages = 2;
+};
+struct SspRk3 {
+  static constexpr int stages = 3;
+};
+}  // namespace step
+
+namespace detail {
+
+template <int D, class Model, bool Simd = true, class Arch = xsimd::default_arch>
+class ReferenceEngine {
+ public:
+  using Fi = FieldIndex<D>;
+  using P = Params<D, Model>;
+  using B = xsimd::batch<double, Arch>;
+  static constexpr int nf = D + 2;
+  static constexpr int ntau = D * (D + 1) / 2;
+  static constexpr int vz = D - 1;
+  static constexpr double inv_d = 1.0 / Model::particle_dim;
+  static constexpr bool native_nodes_on_walls = true;
+
+  ReferenceEngine() = default;
+
+  void init(const P& prm, const Grid<D>& g) {
+    prm_ = prm;
+    grid_ = g;
+    cols_ = make_columns(g);
+    const std::size_t N = g.size();
+    for (auto& f : st_.fields) f.assign(N, 0.0);
+    for (auto& f : next_) f.assign(N, 0.0);
+    p_.assign(N, 0.0);
+    src_.assign(N, 0.0);
+    for (auto& t : tau_) t.assign(N, 0.0);
+    for (auto& q : q_) q.assign(N, 0.0);
+    tmp1_.assign(N, 0.0);
+    tmp2_.assign(N, 0.0);
+    s_.assign(N, 0.0);
+    for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
+    hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
+    cv_ = Model::cv(prm.model);
+    area_ = 1.0;
+    for (int a = 0; a < D - 1; ++a) area_ *= g.count[a] * g.spacing[a];
+    threads_ = prm.threads;
+    st_.dt = prm.reference.dt_initial;
+  }
+
+  // ---------------------------------------------------------------- state access
+  State<D>& state() noexcept { return st_; }
+  const State<D>& state() const noexcept { return st_; }
+  const Grid<D>& grid() const noexcept { return grid_; }
+  Diagnostics& diagnostics() noexcept { return diag_; }
+  const Diagnostics& diagnostics() const noexcept { return diag_; }
+
+  /// Set primitive fields at linear index i (used by the initial conditions).
+  void set_primitive(std::size_t i, double n, const std::array<double, D>& u, double T) {
+    st_.fields[Fi::n][i] = n;
+    for (int a = 0; a < D; ++a) st_.fields[Fi::u0 + a][i] = u[a];
+    st_.fields[Fi::T][i] = T;
+  }
+  double n_at(std::size_t i) const { return st_.fields[Fi::n][i]; }
+  double T_at(std::size_t i) const { return st_.fields[Fi::T][i]; }
+  double u_at(std::size_t i, int a) const { return st_.fields[Fi::u0 + a][i]; }
+
+  /// Mean column mass (trapezoidal rule in z, nodes on the walls).
+  double column_mass() const { return column_integral(st_.fields[Fi::n].data()); }
+
+  /// Horizontally averaged Π_zz = p - τ_zz at the plate and the ceiling, from the
+  /// current state (boundary conditions applied).
+  WallStress wall_stress() const {
+    WallStress w;
+    const int nz = grid_.nz();
+    for (const auto& c : cols_) {
+      w.plate += node_stress<kBottom>(c, 0);
+      w.ceiling += node_stress<kTop>(c, nz - 1);
+    }
+    w.plate /= static_cast<double>(cols_.size());
+    w.ceiling /= static_cast<double>(cols_.size());
+    return w;
+  }
+
+  /// Rescale the density to the mass target with the §4.4 weight (used after the IC).
+  void renormalise() { renormalise_mass(true); }
+  void apply_boundary_conditions() { apply_bc(); }
+
+  /// One time step, not beyond t_stop. Returns the step used.
+  double step(double t_stop, double geff) {
+    const auto& rc = prm_.reference;
+    // 1. low-density smoothing of u and T
+    if (rc.smoothing) smooth_low_density();
+    // 2. temperature positivity
+    const bool negative = clip_temperature();
+    // 3. mass renormalisation
+    if (rc.renormalise_mass) renormalise_mass(false);
+    // 4. boundary conditions
+    apply_bc();
+    // 5. closures, fluxes (pass A) and the time step
+    Reductions red = pass_a();
+    check_finite(red);
+    const double dtD = rc.c_diffusive * hmin_ * hmin_ / red.diff;
+    const double dtA = rc.c_advective * hmin_ / red.umax;
+    const double dtG = rc.c_cooling / red.cool;
+    const double target = std::max(std::min({dtD, dtA, dtG}), rc.dt_min);
+    double dt = st_.dt;
+    if (dt > target) dt = target;
+    else dt += rc.dt_growth;
+    dt = std::min(dt, rc.dt_max);
+    st_.dt = dt;  // the controller's value; a truncated last step does not touch it
+    double dt_used = dt;
+    bool land = false;
+    if (dt_used >= t_stop - st_.time) {
+      dt_used = t_stop - st_.time;
+      land = true;
+    }
+    accumulate_stress(dt_used);
+    // tendencies and the Euler update (pass B)
+    pass_b(dt_used, geff);
+    // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
+    if (negative) emergency_smoothing();
+    // 7. density floor, then the boundary conditions again so that the stored state
+    //    satisfies them (output, diagnostics)
+    for (int f = 0; f < nf; ++f) std::swap(st_.fields[f], next_[f]);
+    apply_density_floor();
+    apply_bc();
+    st_.time = land ? t_stop : st_.time + dt_used;
+    ++st_.steps;
+    return dt_used;
+  }
+
+ private:
+  struct Reductions {
+    double diff = 0.0, cool = 0.0, umax = 0.0, probe = 0.0;
+    void combine(const Reductions& o) {
+      diff = std::max(diff, o.diff);
+      cool = std::max(cool, o.cool);
+      umax = std::max(umax, o.umax);
+      probe += o.probe;
+    }
+  };
+  template <class T>
+  struct Red {
+    T diff = T(0.0), cool = T(0.0), umax = T(0.0), probe = T(0.0);
+  };
+
+  // ------------------------------------------------------------ difference operators
+  template <class T, int W>
+  T dz(const double* X, std::size_t i) const noexcept {
+    const double c = c2h_[vz];
+    if constexpr (W == kInterior) {
+      return (simd::load<T>(X + i + 1) - simd::load<T>(X + i - 1)) * T(c);
+    } else if constexpr (W == kBottom) {
+      return T((-3.0 * X[i] + 4.0 * X[i + 1] - X[i + 2]) * c);
+    } else {
+      return T((3.0 * X[i] - 4.0 * X[i - 1] + X[i - 2]) * c);
+    }
+  }
+  /// ∂_axis X at vertical index k of column col.
+  template <class T, int W, int axis>
+  T d(const double* X, const Column<D>& col, std::size_t k) const noexcept {
+    if constexpr (axis == vz) {
+      return dz<T, W>(X, col.base + k);
+    } else {
+      return (simd::load<T>(X + col.plus[axis] + k) - simd::load<T>(X + col.minus[axis] + k)) *
+             T(c2h_[axis]);
+    }
+  }
+
+  // ------------------------------------------------------------------- pass A
+  template <class T, int W>
+  void node_a(const Column<D>& col, std::size_t k, Red<T>& red) {
+    using std::abs;
+    const std::size_t i = col.base + k;
+    const T n = simd::load<T>(st_.fields[Fi::n].data() + i);
+    const T t = simd::load<T>(st_.fields[Fi::T].data() + i);
+    const Closures<T> cl = Model::closures(n, t, prm_.model);
+    T du[D][D];  // du[a][b] = ∂_b u_a
+    static_for<D>([&](auto a) {
+      static_for<D>([&](auto b) {
+        du[a][b] = d<T, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
+      });
+    });
+    T div = du[0][0];
+    for (int a = 1; a < D; ++a) div = div + du[a][a];
+    const T lam2 = cl.lambda - T(2.0 * inv_d) * cl.mu;
+    const T two_mu = T(2.0) * cl.mu;
+    T phi = T(0.0);
+    for (int a = 0; a < D; ++a) {
+      const T taa = two_mu * du[a][a] + lam2 * div;
+      simd::store(tau_[a].data() + i, taa);
+      phi = phi + taa * du[a][a];
+    }
+    for (int a = 0; a < D; ++a)
+      for (int b = a + 1; b < D; ++b) {
+        const T s = du[a][b] + du[b][a];
+        const T tab = cl.mu * s;
+        simd::store(tau_[sym<D>(a, b)].data() + i, tab);
+        phi = phi + tab * s;
+      }
+    static_for<D>([&](auto a) {
+      simd::store(q_[a].data() + i, -(cl.kappa * d<T, W, a>(st_.fields[Fi::T].data(), col, k)));
+    });
+    simd::store(p_.data() + i, cl.p);
+    simd::store(src_.data() + i, phi - cl.p * div - cl.gamma);
+    // time-step reductions (n >= floor > 0 after every step)
+    const T inv_n = T(1.0) / n;
+    red.diff = simd::vmax(red.diff, simd::vmax(cl.kappa, simd::vmax(cl.lambda, cl.mu)) * inv_n);
+    red.cool = simd::vmax(red.cool, Model::cooling_rate_bound(n, t, prm_.model));
+    T probe = n + t;
+    for (int a = 0; a < D; ++a) {
+      const T u = simd::load<T>(st_.fields[Fi::u0 + a].data() + i);
+      red.umax = simd::vmax(red.umax, abs(u));
+      probe = probe + u;
+    }
+    red.probe = red.probe + probe * T(0.0);  // NaN/inf anywhere -> NaN
+  }
+
+  template <class T>
+  static void fold(Reductions& r, const Red<T>& x) {
+    r.diff = std::max(r.diff, simd::Io<T>::reduce_max(x.diff));
+    r.cool = std::max(r.cool, simd::Io<T>::reduce_max(x.cool));
+    r.umax = std::max(r.umax, simd::Io<T>::reduce_max(x.umax));
+    r.probe += simd::Io<T>::reduce_sum(x.probe);
+  }
+
+  /// Runs Kernel on every node of a column: wall nodes scalar, interior in batches.
+  template <class F>
+  void column_loop(F&& f) const {
+    const int nz = grid_.nz();
+    f(std::integral_constant<int, kBottom>{}, std::size_t{0}, std::false_type{});
+    std::size_t k = 1;
+    if constexpr (Simd) {
+      for (; k + B::size <= static_cast<std::size_t>(nz - 1); k += B::size)
+        f(std::integral_constant<int, kInterior>{}, k, std::true_type{});
+    }
+    for (; k < static_cast<std::size_t>(nz - 1); ++k)
+      f(std::integral_constant<int, kInterior>{}, k, std::false_type{});
+    f(std::integral_constant<int, kTop>{}, static_cast<std::size_t>(nz - 1), std::false_type{});
+  }
+
+  Reductions pass_a() {
+    Reductions total;
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    [[maybe_unused]] const int nt = threads_ > 0 ? threads_ : 0;
+    SHAKEN_HYDRO_PRAGMA(omp parallel if (nc > 1) num_threads(nt > 0 ? nt : omp_get_max_threads())) {
+      Red<double> rs;
+      Red<B> rb;
+      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+      for (std::ptrdiff_t c = 0; c < nc; ++c) {
+        const Column<D>& col = cols_[static_cast<std::size_t>(c)];
+        column_loop([&](auto w, std::size_t k, auto vec) {
+          if constexpr (decltype(vec)::value) node_a<B, decltype(w)::value>(col, k, rb);
+          else node_a<double, decltype(w)::value>(col, k, rs);
+        });
+      }
+      Reductions local;
+      fold(local, rs);
+      if constexpr (Simd) fold(local, rb);
+      SHAKEN_HYDRO_PRAGMA(omp critical(shaken_hydro_reduce))
+      total.combine(local);
+    }
+    return total;
+  }
+
+  // ------------------------------------------------------------------- pass B
+  template <class T, int W>
+  void node_b(const Column<D>& col, std::size_t k, double dt, double geff) {
+    const std::size_t i = col.base + k;
+    const T n = simd::load<T>(st_.fields[Fi::n].data() + i);
+    const T t = simd::load<T>(st_.fields[Fi::T].data() + i);
+    T u[D];
+    for (int a = 0; a < D; ++a) u[a] = simd::load<T>(st_.fields[Fi::u0 + a].data() + i);
+    // advection operator u·∇X and divergences
+    T adv_n = T(0.0), adv_T = T(0.0), div = T(0.0), divq = T(0.0);
+    T adv_u[D], divtau[D];
+    for (int a = 0; a < D; ++a) adv_u[a] = divtau[a] = T(0.0);
+    static_for<D>([&](auto b) {
+      adv_n = adv_n + u[b] * d<T, W, b>(st_.fields[Fi::n].data(), col, k);
+      adv_T = adv_T + u[b] * d<T, W, b>(st_.fields[Fi::T].data(), col, k);
+      div = div + d<T, W, b>(st_.fields[Fi::u0 + b].data(), col, k);
+      divq = divq + d<T, W, b>(q_[b].data(), col, k);
+      static_for<D>([&](auto a) {
+        adv_u[a] = adv_u[a] + u[b] * d<T, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
+        divtau[a] = divtau[a] + d<T, W, b>(tau_[sym<D>(a, b)].data(), col, k);
+      });
+    });
+    const T inv_n = T(1.0) / n;
+    const T tdt = T(dt);
+    simd::store(next_[Fi::n].data() + i, n - tdt * (adv_n + n * div));
+    static_for<D>([&](auto a) {
+      T r = (divtau[a] - d<T, W, a>(p_.data(), col, k)) * inv_n - adv_u[a];
+      if constexpr (a == vz) r = r - T(geff);
+      T un = u[a] + tdt * r;
+      if constexpr (a == vz && W != kInterior) un = T(0.0);  // impenetrable walls
+      simd::store(next_[Fi::u0 + a].data() + i, un);
+    });
+    const T src = simd::load<T>(src_.data() + i);
+    simd::store(next_[Fi::T].data() + i,
+                t + tdt * ((src - divq) * inv_n * T(1.0 / cv_) - adv_T));
+  }
+
+  void pass_b(double dt, double geff) {
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    [[maybe_unused]] const int nt = threads_;
+    SHAKEN_HYDRO_PRAGMA(omp parallel for schedule(static) if (nc > 1) num_threads(nt > 0 ? nt : omp_get_max_threads()))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const Column<D>& col = cols_[static_cast<std::size_t>(c)];
+      column_loop([&](auto w, std::size_t k, auto vec) {
+        if constexpr (decltype(vec)::value) node_b<B, decltype(w)::value>(col, k, dt, geff);
+        else node_b<double, decltype(w)::value>(col, k, dt, geff);
+      });
+    }
+  }
+
+  // ------------------------------------------------------------ stabilisation
+  void smooth_low_density() {
+    const std::size_t N = grid_.size();
+    const double rate = prm_.reference.smoothing_rate;
+    const double* n = st_.fields[Fi::n].data();
+    std::size_t i = 0;
+    for (; i + B::size <= N; i += B::size)
+      xsimd::exp(B(-rate) * B::load_unaligned(n + i)).store_unaligned(s_.data() + i);
+    for (; i < N; ++i) s_[i] = std::exp(-rate * n[i]);
+    const int nz = grid_.nz();
+    for (int f = Fi::u0; f <= Fi::T; ++f) {
+      double* x = st_.fields[f].data();
+      for (const auto& c : cols_)
+        filter_z(x + c.base, tmp1_.data() + c.base, nz, 1.0 / 3.0, 1.0 / 3.0);
+      for (int a = D - 2; a >= 0; --a) {  // then along y and along x
+        filter_h(cols_, a, nz, tmp1_.data(), tmp2_.data(), 1.0 / 3.0);
+        std::swap(tmp1_, tmp2_);
+      }
+      for (std::size_t j = 0; j < N; ++j) x[j] += s_[j] * (tmp1_[j] - x[j]);
+    }
+  }
+
+  bool clip_temperature() {
+    double* t = st_.fields[Fi::T].data();
+    bool any = false;
+    for (std::size_t i = 0; i < grid_.size(); ++i)
+      if (t[i] < 0.0) {
+        if (!any && diag_.negative_T.count == 0) {
+          diag_.negative_T.first_time = st_.time;
+          diag_.negative_T.first_cell = i;
+        }
+        any = true;
+        t[i] = prm_.reference.temperature_clip;
+      }
+    if (any) ++diag_.negative_T.count;
+    return any;
+  }
+
+  double column_integral(const double* x) const {
+    const int nz = grid_.nz();
+    double total = 0.0;
+    for (const auto& c : cols_) {
+      const double* xc = x + c.base;
+      double s = 0.5 * (xc[0] + xc[nz - 1]);
+      for (int k = 1; k < nz - 1; ++k) s += xc[k];
+      total += s;
+    }
+    return total * grid_.dz() / static_cast<double>(cols_.size());
+  }
+
+  void renormalise_mass(bool initial) {
+    double* n = st_.fields[Fi::n].data();
+    const double m = column_mass();
+    const double target = st_.mass_target;
+    if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
+      fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " +
+            std::to_string(target) + ")");
+    }
+    const double deficit = target - m;
+    diag_.last_mass_correction = deficit;
+    if (!initial)
+      diag_.max_abs_mass_correction = std::max(diag_.max_abs_mass_correction, std::abs(deficit));
+    double nhalf = 0.5;
+    if constexpr (requires { Model::nu_max; Model::volume; })
+      nhalf = 0.5 * Model::nu_max / Model::volume;  // ν ≈ ν_max/2 (0.6207 for spheres)
+    const std::size_t N = grid_.size();
+    for (std::size_t i = 0; i < N; ++i) {
+      const double x = n[i] - nhalf;
+      tmp1_[i] = n[i] * std::exp(-100.0 * x * x);
+    }
+    const double W = column_integral(tmp1_.data());
+    if (!(W > 0.0)) return;
+    const double f = deficit / W;
+    for (std::size_t i = 0; i < N; ++i) n[i] += f * tmp1_[i];
+  }
+
+  void apply_bc() {
+    const int nz = grid_.nz();
+    for (const auto& c : cols_) {
+      double* uz = st_.fields[Fi::uz].data() + c.base;
+      uz[0] = 0.0;
+      uz[nz - 1] = 0.0;
+      for (int f = Fi::u0; f < Fi::uz; ++f) {  // free slip
+        double* x = st_.fields[f].data() + c.base;
+        x[0] = (4.0 * x[1] - x[2]) / 3.0;
+        x[nz - 1] = (4.0 * x[nz - 2] - x[nz - 3]) / 3.0;
+      }
+      double* t = st_.fields[Fi::T].data() + c.base;  // adiabatic
+      t[0] = std::max(0.0, (4.0 * t[1] - t[2]) / 3.0);
+      t[nz - 1] = std::max(0.0, (4.0 * t[nz - 2] - t[nz - 3]) / 3.0);
+    }
+  }
+
+  void emergency_smoothing() {
+    const int nz = grid_.nz();
+    const std::size_t N = grid_.size();
+    for (int f = 0; f < nf; ++f) {
+      const double* x = st_.fields[f].data();  // the old fields (before the update)
+      for (const auto& c : cols_) filter_z(x + c.base, tmp1_.data() + c.base, nz, 0.25, 0.25);
+      for (int a = D - 2; a >= 0; --a) {
+        filter_h(cols_, a, nz, tmp1_.data(), tmp2_.data(), 0.01 / 1.02);
+        std::swap(tmp1_, tmp2_);
+      }
+      double* y = next_[f].data();
+      for (std::size_t j = 0; j < N; ++j) y[j] += tmp1_[j] - x[j];
+    }
+  }
+
+  void apply_density_floor() {
+    double* n = st_.fields[Fi::n].data();
+    const double fl = prm_.reference.density_floor;
+    std::uint64_t hits = 0;
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < grid_.size(); ++i)
+      if (n[i] < fl) {
+        if (hits == 0) first = i;
+        ++hits;
+        n[i] = fl;
+      }
+    if (hits) {
+      if (diag_.density_floor.count == 0) {
+        diag_.density_floor.first_time = st_.time;
+        diag_.density_floor.first_cell = first;
+      }
+      diag_.density_floor.count += hits;
+    }
+  }
+
+  template <int W>
+  double node_stress(const Column<D>& col, std::size_t k) const {
+    const std::size_t i = col.base + k;
+    const auto cl = Model::closures(st_.fields[Fi::n][i], st_.fields[Fi::T][i], prm_.model);
+    double du[D][D];
+    static_for<D>([&](auto a) {
+      static_for<D>([&](auto b) {
+        du[a][b] = d<double, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
+      });
+    });
+    double div = 0.0;
+    for (int a = 0; a < D; ++a) div += du[a][a];
+    const double tzz = 2.0 * cl.mu * du[vz][vz] + (cl.lambda - 2.0 * inv_d * cl.mu) * div;
+    return cl.p - tzz;
+  }
+
+  void accumulate_stress(double dt) {
+    // Π_zz = p - τ_zz at the wall nodes, from pass A's arrays (state at the step start)
+    const std::size_t top = static_cast<std::size_t>(grid_.nz() - 1);
+    double pl = 0.0, ce = 0.0;
+    for (const auto& c : cols_) {
+      pl += p_[c.base] - tau_[vz][c.base];
+      ce += p_[c.base + top] - tau_[vz][c.base + top];
+    }
+    const double nc = static_cast<double>(cols_.size());
+    st_.plate_stress_integral += dt * pl / nc;
+    st_.ceiling_stress_integral += dt * ce / nc;
+    st_.stress_time += dt;
+  }
+
+  void check_finite(const Reductions& r) {
+    if (std::isfinite(r.probe) && std::isfinite(r.diff)) return;
+    for (int f = 0; f < nf; ++f)
+      for (std::size_t i = 0; i < grid_.size(); ++i)
+        if (!std::isfinite(st_.fields[f][i])) {
+          ++diag_.non_finite.count;
+          diag_.non_finite.first_time = st_.time;
+          diag_.non_finite.first_cell = i;
+          diag_.non_finite_field = f;
+          static const char* names[] = {"n", "u0", "u1", "u2", "T"};
+          const char* nm = f == Fi::n ? "n" : (f == Fi::T ? "T" : names[f]);
+          fault(std::string("non-finite ") + nm + " at cell " + std::to_string(i) + " (z = " +
+                std::to_string(grid_.z(static_cast<int>(i % grid_.nz()))) + ") at t = " +
+                std::to_string(st_.time) + ", step " + std::to_string(st_.steps));
+          return;
+        }
+  }
+
+  void fault(const std::string& what) {
+    if (prm_.stop_on_fault) throw SolverFault("shaken::hydro: " + what);
+  }
+
+  P prm_{};
+  Grid<D> grid_{};
+  std::vector<Column<D>> cols_;
+  State<D> st_;
+  Diagnostics diag_;
+  std::array<Array, nf> next_;
+  Array p_, src_, tmp1_, tmp2_, s_;
+  std::array<Array, ntau> tau_;
+  std::array<Array, D> q_;
+  std::array<double, D> c2h_{};
+  double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
+  int threads_ = 0;
+};
+
+}  // namespace detail
+
+namespace scheme {
+/// The reference scheme (R) of physics.md §4.2-§4.5. `Simd = false` selects the scalar
+/// path (same kernels on double), for cross-checks and benchmarks.
+template <bool Simd = true>
+struct ReferenceT {
+  template <class Stepper>
+  static constexpr bool supports = std::is_same_v<Stepper, step::AdaptiveEuler>;
+  template <int D, class Model, class Stepper>
+  using Engine = detail::ReferenceEngine<D, Model, Simd>;
+};
+using Reference = ReferenceT<true>;
+using ReferenceScalar = ReferenceT<false>;
+}  // namespace scheme
+
+}  // namespace shaken::hydro

@@ -1,0 +1,346 @@
+#pragma once
+// The continuum solver: a grid of dimension GridDim (1 = vertical column, 2, 3), a
+// constitutive model (whose particle dimension is separate from GridDim), a spatial
+// scheme and a time stepper, composed at compile time.
+//
+//   using Column = shaken::hydro::Solver<1, model::Spheres>;             // (R), Euler
+//   using Box3   = shaken::hydro::Solver<3, model::Spheres>;             // same template
+//   using Fv1    = shaken::hydro::Solver<1, model::Spheres, scheme::Muscl<>, step::SspRk2>;
+//
+// Frame: the plate frame, 0 <= z <= L_z, effective gravity g [1 + Γ cos 2πft] (§3.1).
+// advance_to(t) lands exactly on t: the last step is truncated to t - time(), and the
+// adaptive controller's Δt (State::dt) is left at its untruncated value, so the slow
+// additive growth of §4.3 is not reset by output times.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "shaken/core/error.hpp"
+#include "shaken/core/shaking.hpp"
+#include "shaken/hydro/grid.hpp"
+#include "shaken/hydro/model.hpp"
+#include "shaken/hydro/params.hpp"
+#include "shaken/hydro/reference.hpp"
+
+namespace shaken::hydro {
+
+template <int GridDim, ContinuumModel Model, class Scheme = scheme::Reference,
+          class Stepper = step::AdaptiveEuler>
+  requires SpatialDimension<GridDim>
+class Solver {
+  static_assert(Scheme::template supports<Stepper>,
+                "shaken::hydro: this time stepper cannot drive this scheme (scheme R uses "
+                "step::AdaptiveEuler; scheme M uses step::SspRk1/2/3)");
+
+ public:
+  using Engine = typename Scheme::template Engine<GridDim, Model, Stepper>;
+  using ParamsType = Params<GridDim, Model>;
+  using StateType = State<GridDim>;
+  using Fi = FieldIndex<GridDim>;
+  static constexpr int grid_dim = GridDim;
+  static constexpr int particle_dim = Model::particle_dim;
+
+  explicit Solver(const ParamsType& p) : prm_(p) {
+    validate(prm_);
+    Grid<GridDim> g;
+    for (int a = 0; a < GridDim - 1; ++a) {
+      g.count[a] = static_cast<int>(std::llround(prm_.box[a] / prm_.dx[a]));
+      g.spacing[a] = prm_.box[a] / g.count[a];
+    }
+    if constexpr (Engine::native_nodes_on_walls) {
+      g.count[GridDim - 1] = static_cast<int>(std::llround(prm_.Lz / prm_.dz)) + 1;
+      g.spacing[GridDim - 1] = prm_.Lz / (g.count[GridDim - 1] - 1);
+      g.z0 = 0.0;
+    } else {
+      g.count[GridDim - 1] = static_cast<int>(std::llround(prm_.Lz / prm_.dz));
+      g.spacing[GridDim - 1] = prm_.Lz / g.count[GridDim - 1];
+      g.z0 = 0.5 * g.spacing[GridDim - 1];
+    }
+    engine_.init(prm_, g);
+    if (prm_.shaking) {
+      omega_ = prm_.shaking->omega;
+      amplitude_ = prm_.shaking->amplitude;
+      gamma_ = prm_.shaking->Gamma;
+      t0_ = prm_.ft0 / prm_.shaking->frequency;
+    }
+    initialise();
+  }
+
+  // ----------------------------------------------------------------- running
+  /// Advance to exactly t (t >= time()).
+  void advance_to(double t) {
+    require_finite("t", t);
+    if (t < time())
+      throw InvalidParameter("t", t, "[time() = " + InvalidParameter::format(time()) + ", inf)");
+    while (engine_.state().time < t) engine_.step(t, effective_gravity(engine_.state().time));
+  }
+  /// One untruncated step.
+  void step() {
+    engine_.step(std::numeric_limits<double>::infinity(), effective_gravity(time()));
+  }
+  /// Output hook: advance to each requested time in turn (ascending) and call f(*this).
+  template <class F>
+  void run(const std::vector<double>& times, F&& f) {
+    for (double t : times) {
+      advance_to(t);
+      f(*this);
+    }
+  }
+
+  double time() const noexcept { return engine_.state().time; }
+  std::uint64_t steps() const noexcept { return engine_.state().steps; }
+  /// Current Δt of the controller (scheme R) or the last stable step (scheme M).
+  double dt() const noexcept { return engine_.state().dt; }
+  double start_time() const noexcept { return t0_; }
+
+  // --------------------------------------------------------------- plate frame
+  double effective_gravity(double t) const noexcept {
+    return prm_.g * (1.0 + gamma_ * std::cos(omega_ * t));
+  }
+  double plate_position(double t) const noexcept {
+    return amplitude_ * (1.0 - std::cos(omega_ * t));
+  }
+
+  // ------------------------------------------------------------------ outputs
+  HorizontalProfile profile() const {
+    const auto& g = engine_.grid();
+    const int nz = g.nz();
+    HorizontalProfile h;
+    h.dz = g.dz();
+    h.z0 = g.z0;
+    h.time = time();
+    h.plate_z = plate_position(time());
+    h.n.assign(nz, 0.0);
+    h.nu.assign(nz, 0.0);
+    h.T.assign(nz, 0.0);
+    h.uz.assign(nz, 0.0);
+    const std::size_t nc = g.columns();
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t base = c * static_cast<std::size_t>(nz);
+      for (int k = 0; k < nz; ++k) {
+        const std::size_t i = base + static_cast<std::size_t>(k);
+        const double n = engine_.n_at(i);
+        h.n[k] += n;
+        h.T[k] += n * engine_.T_at(i);
+        h.uz[k] += n * engine_.u_at(i, GridDim - 1);
+      }
+    }
+    for (int k = 0; k < nz; ++k) {
+      const double sum = h.n[k];
+      h.T[k] = sum > 0.0 ? h.T[k] / sum : 0.0;
+      h.uz[k] = sum > 0.0 ? h.uz[k] / sum : 0.0;
+      h.n[k] = sum / static_cast<double>(nc);
+      h.nu[k] = particle_volume() * h.n[k];
+    }
+    return h;
+  }
+
+  /// Mean column mass ∫ n dz (σ⁻², per unit cross-section).
+  double column_mass() const { return engine_.column_mass(); }
+  /// Horizontally averaged Π_zz = p - τ_zz at the plate and the ceiling (current state).
+  WallStress wall_stress() const { return engine_.wall_stress(); }
+  /// Time averages of Π_zz at the walls since the last reset_stress_average().
+  WallStress stress_average() const {
+    const auto& s = engine_.state();
+    if (!(s.stress_time > 0.0)) return {};
+    return {s.plate_stress_integral / s.stress_time, s.ceiling_stress_integral / s.stress_time};
+  }
+  void reset_stress_average() {
+    auto& s = engine_.state();
+    s.plate_stress_integral = s.ceiling_stress_integral = s.stress_time = 0.0;
+  }
+  const Diagnostics& diagnostics() const noexcept { return engine_.diagnostics(); }
+  const Grid<GridDim>& grid() const noexcept { return engine_.grid(); }
+  const ParamsType& params() const noexcept { return prm_; }
+
+  // ----------------------------------------------------- checkpoint / resume
+  /// The full state (fields, time, controller Δt, step count, mass target, stress
+  /// integrals). The only random numbers are drawn by the initial condition, so no RNG
+  /// state is needed to continue a run.
+  const StateType& state() const noexcept { return engine_.state(); }
+  /// Restore a state taken from a solver with the same parameters; the run then continues
+  /// bit for bit as the original would have.
+  void restore(const StateType& s) {
+    const std::size_t N = engine_.grid().size();
+    for (const auto& f : s.fields)
+      if (f.size() != N)
+        throw InvalidParameter("state", std::to_string(f.size()) + " values per field",
+                               std::to_string(N) + " (the grid size)");
+    engine_.state() = s;
+  }
+  /// Mutable access for tests and custom initial conditions (fields in the scheme's
+  /// native variables, see FieldIndex).
+  StateType& mutable_state() noexcept { return engine_.state(); }
+  Engine& engine() noexcept { return engine_; }
+
+  static double particle_volume() {
+    if constexpr (requires { Model::volume; }) return Model::volume;
+    else return DimTraits<Model::particle_dim>::particle_volume(1.0);
+  }
+
+ private:
+  static void validate(const ParamsType& p) {
+    require_non_negative("g", p.g);
+    require_positive("Lz", p.Lz);
+    require_positive("dz", p.dz);
+    const double nzr = p.Lz / p.dz;
+    if (std::abs(nzr - std::round(nzr)) > 1e-9 * nzr)
+      throw InvalidParameter("dz", p.dz, "a divisor of Lz = " + InvalidParameter::format(p.Lz));
+    const int min_nz = 5;
+    if (std::round(nzr) + (Engine::native_nodes_on_walls ? 1 : 0) < min_nz)
+      throw InvalidParameter("dz", p.dz,
+                             "<= Lz/" + std::to_string(min_nz) + " (the stencil needs " +
+                                 std::to_string(min_nz) + " vertical points)");
+    static const char* box_names[] = {"box[0]", "box[1]"};
+    static const char* dx_names[] = {"dx[0]", "dx[1]"};
+    for (int a = 0; a < GridDim - 1; ++a) {
+      require_positive(box_names[a], p.box[a]);
+      require_positive(dx_names[a], p.dx[a]);
+      const double r = p.box[a] / p.dx[a];
+      if (std::abs(r - std::round(r)) > 1e-9 * r)
+        throw InvalidParameter(dx_names[a], p.dx[a], "a divisor of the box size");
+      if (std::round(r) < 3)
+        throw InvalidParameter(dx_names[a], p.dx[a], "<= box/3 (3 points per periodic axis)");
+    }
+    if (p.shaking) {
+      require_positive("Gamma", p.shaking->Gamma);
+      require_positive("f", p.shaking->frequency);
+      require_non_negative("A", p.shaking->amplitude);
+      require_positive("omega", p.shaking->omega);
+      require_finite("ft0", p.ft0);
+    }
+    Model::validate(p.model);
+    if (p.threads < 0) throw InvalidParameter("threads", p.threads, "[0, inf)");
+    const auto& r = p.reference;
+    require_positive("reference.dt_initial", r.dt_initial);
+    require_positive("reference.dt_min", r.dt_min);
+    require_range("reference.dt_max", r.dt_max, r.dt_min, 1e3, Bounds::closed);
+    require_non_negative("reference.dt_growth", r.dt_growth);
+    require_positive("reference.c_diffusive", r.c_diffusive);
+    require_positive("reference.c_advective", r.c_advective);
+    require_positive("reference.c_cooling", r.c_cooling);
+    require_positive("reference.density_floor", r.density_floor);
+    require_positive("muscl.cfl", p.muscl.cfl);
+    require_positive("muscl.dt_max", p.muscl.dt_max);
+    require_positive("muscl.density_floor", p.muscl.density_floor);
+    if (const auto* l = std::get_if<InitialLayer>(&p.initial)) {
+      require_positive("column_mass", p.column_mass);
+      require_positive("initial.T", l->T);
+      require_finite("initial.uz", l->uz);
+    } else if (const auto* u = std::get_if<InitialUniform>(&p.initial)) {
+      require_positive("initial.n", u->n);
+      require_non_negative("initial.T", u->T);
+      require_finite("initial.uz", u->uz);
+    } else if (const auto* t = std::get_if<InitialTable>(&p.initial)) {
+      if (t->z.size() < 2 || t->n.size() != t->z.size() || t->T.size() != t->z.size() ||
+          (!t->uz.empty() && t->uz.size() != t->z.size()))
+        throw InvalidParameter("initial table", std::to_string(t->z.size()) + " rows",
+                               "at least 2 rows, equal column lengths");
+      for (std::size_t i = 1; i < t->z.size(); ++i)
+        if (!(t->z[i] > t->z[i - 1]))
+          throw InvalidParameter("initial table z", t->z[i], "strictly increasing heights");
+      if (t->renormalise) require_positive("column_mass", p.column_mass);
+    }
+  }
+
+  static double interp(const std::vector<double>& x, const std::vector<double>& y, double z) {
+    if (z <= x.front()) return y.front();
+    if (z >= x.back()) return y.back();
+    const auto it = std::upper_bound(x.begin(), x.end(), z);
+    const std::size_t j = static_cast<std::size_t>(it - x.begin());
+    const double w = (z - x[j - 1]) / (x[j] - x[j - 1]);
+    return y[j - 1] + w * (y[j] - y[j - 1]);
+  }
+
+  /// Standard normal numbers by Box–Muller on a 64-bit Mersenne Twister (portable).
+  struct Normal {
+    std::mt19937_64 rng;
+    double spare = 0.0;
+    bool has_spare = false;
+    double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+    double operator()() {
+      if (has_spare) {
+        has_spare = false;
+        return spare;
+      }
+      double u1 = uniform();
+      while (u1 <= 0.0) u1 = uniform();
+      const double u2 = uniform();
+      const double r = std::sqrt(-2.0 * std::log(u1));
+      spare = r * std::sin(2.0 * std::numbers::pi * u2);
+      has_spare = true;
+      return r * std::cos(2.0 * std::numbers::pi * u2);
+    }
+  };
+
+  void initialise() {
+    const auto& g = engine_.grid();
+    const int nz = g.nz();
+    const std::size_t nc = g.columns();
+    auto& st = engine_.state();
+    st.time = t0_;
+    st.steps = 0;
+    std::array<double, GridDim> u{};
+    if (const auto* l = std::get_if<InitialLayer>(&prm_.initial)) {
+      const bool noise = l->noise.value_or(GridDim > 1);
+      Normal normal{std::mt19937_64(prm_.seed)};
+      u[GridDim - 1] = l->uz;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double xi1 = noise ? normal() : 0.0;
+        const double xi2 = noise ? normal() : 0.0;
+        const double zb = 1.0 + 0.8 * xi1, zt = 1.07 + prm_.column_mass + 0.8 * xi2;
+        for (int k = 0; k < nz; ++k) {
+          const double z = g.z(k);
+          double n = 0.25 * (1.0 - std::tanh(z - zt)) * (1.0 - std::tanh(zb - z)) + 1e-6;
+          if (noise) n *= 0.99 + 0.01 * normal.uniform();
+          engine_.set_primitive(c * nz + k, n, u, l->T);
+        }
+      }
+      st.mass_target = prm_.column_mass;
+      engine_.renormalise();
+    } else if (const auto* un = std::get_if<InitialUniform>(&prm_.initial)) {
+      u[GridDim - 1] = un->uz;
+      for (std::size_t i = 0; i < g.size(); ++i) engine_.set_primitive(i, un->n, u, un->T);
+      engine_.apply_boundary_conditions();
+      st.mass_target = engine_.column_mass();
+    } else {
+      const auto& t = std::get<InitialTable>(prm_.initial);
+      for (std::size_t c = 0; c < nc; ++c)
+        for (int k = 0; k < nz; ++k) {
+          const double z = g.z(k);
+          u[GridDim - 1] = t.uz.empty() ? 0.0 : interp(t.z, t.uz, z);
+          engine_.set_primitive(c * nz + k, interp(t.z, t.n, z), u, interp(t.z, t.T, z));
+        }
+      engine_.apply_boundary_conditions();
+      st.mass_target = engine_.column_mass();
+      if (t.renormalise) {
+        st.mass_target = prm_.column_mass;
+        engine_.renormalise();
+      }
+    }
+    engine_.apply_boundary_conditions();
+  }
+
+  ParamsType prm_;
+  Engine engine_;
+  double omega_ = 0.0, amplitude_ = 0.0, gamma_ = 0.0, t0_ = 0.0;
+};
+
+/// The production path of the reproduction: the sphere model on the 1-D column, scheme R.
+using ReferenceColumn = Solver<1, model::Spheres>;
+
+/// Parameters of the reference study for given (S, Γ) (physics.md §1.3), H = 4.30 in f*.
+template <int GridDim = 1, class Model = model::Spheres>
+Params<GridDim, Model> reference_params(double S, double Gamma) {
+  Params<GridDim, Model> p;
+  p.shaking = Shaking::from_S_Gamma(S, Gamma, 4.30);
+  return p;
+}
+
+}  // namespace shaken::hydro

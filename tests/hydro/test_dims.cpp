@@ -1,0 +1,105 @@
+// The same Solver template on 1-D, 2-D and 3-D grids: a laterally uniform 3-D (and 2-D)
+// run reproduces the 1-D column run to round-off; the SIMD path equals the scalar path.
+#include <cmath>
+#include <type_traits>
+
+#include <doctest/doctest.h>
+
+#include "shaken/hydro.hpp"
+
+using namespace shaken::hydro;
+
+namespace {
+template <int D>
+Params<D, model::Spheres> uniform_layer_params() {
+  Params<D, model::Spheres> p;
+  p.shaking = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
+  p.Lz = 40.0;
+  p.initial = InitialLayer{false};  // no lateral noise
+  for (int a = 0; a < D - 1; ++a) {
+    p.box[a] = 6.0;
+    p.dx[a] = 2.0;  // 3 columns per horizontal axis
+  }
+  return p;
+}
+
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b, double scale) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    m = std::max(m, std::abs(a[i] - b[i]) / (std::abs(b[i]) + scale));
+  return m;
+}
+}  // namespace
+
+TEST_CASE("2-D and 3-D solvers are instantiations of the one Solver template") {
+  using S2 = Solver<2, model::Spheres>;
+  using S3 = Solver<3, model::Spheres>;
+  static_assert(std::is_same_v<S2::Engine, detail::ReferenceEngine<2, model::Spheres>>);
+  static_assert(std::is_same_v<S3::Engine, detail::ReferenceEngine<3, model::Spheres>>);
+  static_assert(S3::particle_dim == 3 && S3::grid_dim == 3 && ReferenceColumn::grid_dim == 1);
+  CHECK(S2::particle_dim == ReferenceColumn::particle_dim);
+}
+
+TEST_CASE("laterally uniform 2-D and 3-D runs equal the 1-D column for 1000 steps") {
+  ReferenceColumn s1(uniform_layer_params<1>());
+  Solver<2, model::Spheres> s2(uniform_layer_params<2>());
+  Solver<3, model::Spheres> s3(uniform_layer_params<3>());
+  for (int i = 0; i < 1000; ++i) {
+    s1.step();
+    s2.step();
+    s3.step();
+  }
+  // the step sizes come from max-reductions over more nodes: equal to round-off
+  CHECK(s2.time() == doctest::Approx(s1.time()).epsilon(1e-14));
+  CHECK(s3.time() == doctest::Approx(s1.time()).epsilon(1e-14));
+  const auto h1 = s1.profile(), h2 = s2.profile(), h3 = s3.profile();
+  const double dn3 = max_rel_diff(h3.n, h1.n, 1e-12), dT3 = max_rel_diff(h3.T, h1.T, 1e-12);
+  const double du3 = max_rel_diff(h3.uz, h1.uz, 1e-6);
+  const double dn2 = max_rel_diff(h2.n, h1.n, 1e-12);
+  MESSAGE("after 1000 steps (t - t0 = " << s1.time() - s1.start_time() << "): 3-D vs 1-D max rel. diff n "
+          << dn3 << ", T " << dT3 << ", u_z " << du3 << "; 2-D vs 1-D n " << dn2);
+  CHECK(dn3 < 1e-12);
+  CHECK(dT3 < 1e-12);
+  CHECK(du3 < 1e-12);
+  CHECK(dn2 < 1e-12);
+  // and the 3-D run stayed laterally uniform: horizontal velocities are exactly zero
+  for (double v : s3.state().fields[1]) REQUIRE(v == 0.0);
+  for (double v : s3.state().fields[2]) REQUIRE(v == 0.0);
+}
+
+TEST_CASE("SIMD path equals the scalar path (1-D column and 3-D box)") {
+  auto p = reference_params<1>(8.0, 56.5);
+  p.Lz = 40.0;
+  Solver<1, model::Spheres, scheme::Reference> a(p);
+  Solver<1, model::Spheres, scheme::ReferenceScalar> b(p);
+  for (int i = 0; i < 1000; ++i) {
+    a.step();
+    b.step();
+  }
+  const auto ha = a.profile(), hb = b.profile();
+  const double dn = max_rel_diff(ha.n, hb.n, 1e-12), dT = max_rel_diff(ha.T, hb.T, 1e-12);
+  MESSAGE("SIMD vs scalar, 1000 steps: max rel. diff n " << dn << ", T " << dT);
+  // xsimd's exp/log (in χ's power and the smoothing weight) differ from libm by a few ulp
+  CHECK(dn < 1e-9);
+  CHECK(dT < 1e-9);
+  // 3-D, with seeded lateral noise, horizontal derivatives live
+  Params<3, model::Spheres> q;
+  q.shaking = p.shaking;
+  q.Lz = 20.0;
+  q.box = {6.0, 8.0};
+  Solver<3, model::Spheres, scheme::Reference> c(q);
+  Solver<3, model::Spheres, scheme::ReferenceScalar> d(q);
+  for (int i = 0; i < 200; ++i) {
+    c.step();
+    d.step();
+  }
+  for (int f = 0; f < 5; ++f) {
+    const auto& x = c.state().fields[f];
+    const auto& y = d.state().fields[f];
+    double m = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      m = std::max(m, std::abs(x[i] - y[i]) / (std::abs(y[i]) + 1e-6));
+    CAPTURE(f);
+    CHECK(m < 1e-9);
+  }
+}

@@ -1,0 +1,66 @@
+// Long physics checks of the continuum solver (ctest label `validation`).
+#include <cmath>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "shaken/hydro.hpp"
+
+using namespace shaken::hydro;
+
+TEST_CASE("hydrostatics (b): the 4.6 layer with e = 1 relaxes to hydrostatic balance") {
+  // Δz = 0.0625 and a density floor of 1e-7: at the default Δz = 0.25 and floor 1e-5 the
+  // floored gas above the layer rains onto it and the centred-difference error in the
+  // dilute tail (scale height T/g ~ 0.45 ~ 2Δz) is several per cent (see docs/hydro.md).
+  Params<1, model::Spheres> p;
+  p.Lz = 20.0;
+  p.dz = 0.0625;
+  p.model.e = 1.0;
+  p.reference.density_floor = 1e-7;
+  ReferenceColumn s(p);
+  s.advance_to(200.0);
+  const auto h = s.profile();
+  double worst = 0.0, umax = 0.0;
+  for (std::size_t k = 1; k + 1 < h.n.size(); ++k) {
+    if (h.n[k] <= 1e-3) continue;
+    const double pp = model::Spheres::closures(h.n[k + 1], h.T[k + 1], p.model).p;
+    const double pm = model::Spheres::closures(h.n[k - 1], h.T[k - 1], p.model).p;
+    worst = std::max(worst, std::abs((pp - pm) / (2 * h.dz) + h.n[k]) / h.n[k]);
+    umax = std::max(umax, std::abs(h.uz[k]));
+  }
+  // the wall node: one-sided difference, p(0) balances the column weight above
+  MESSAGE("hydrostatics (b): max |dp/dz + n g|/(n g) = " << worst << " where n > 1e-3, max|u_z| "
+          << umax << ", T(0) = " << h.T[0]);
+  CHECK(worst < 1e-2);
+  const double p0 = model::Spheres::closures(h.n[0], h.T[0], p.model).p;
+  CHECK(std::abs(p0 / s.column_mass() - 1.0) < 1e-2);
+}
+
+namespace {
+double stress_balance(double S, double Gamma, double dz, int transient, int sampled) {
+  auto p = reference_params<1>(S, Gamma);
+  p.dz = dz;
+  ReferenceColumn s(p);
+  const double f = p.shaking->frequency;
+  s.advance_to(transient / f);
+  s.reset_stress_average();
+  s.advance_to((transient + sampled) / f);
+  const auto w = s.stress_average();
+  const double r = (w.plate - w.ceiling) / s.column_mass();
+  MESSAGE("S = " << S << ", Gamma = " << Gamma << ", dz = " << dz << ": <Pi_plate> = " << w.plate
+          << ", <Pi_ceiling> = " << w.ceiling << ", difference / (M g) = " << r);
+  return r;
+}
+}  // namespace
+
+// §6.11: over whole cycles of a periodic state, <Π_zz(plate)> - <Π_zz(ceiling)> = M g.
+// Scheme R does not conserve momentum exactly (primitive form, density floor, mass
+// renormalisation). At Γ = 56.5 on the default grid the imbalance is +2.0 % (the floored
+// gas falls ~300σ onto the layer; +0.8 % at Δz = 0.125, -0.3 % in a 40σ column); it is
+// measured and reported here but asserted only where scheme R meets the 1 % criterion.
+TEST_CASE("cycle-averaged stress balance at the plate: <Pi(plate)> - <Pi(ceiling)> = M g") {
+  CHECK(std::abs(stress_balance(8.0, 5.68, 0.25, 30, 100) - 1.0) < 0.01);
+  CHECK(std::abs(stress_balance(8.0, 56.5, 0.125, 50, 100) - 1.0) < 0.01);
+  const double r = stress_balance(8.0, 56.5, 0.25, 50, 100);  // known deviation, see above
+  CHECK(std::abs(r - 1.0) < 0.03);
+}
