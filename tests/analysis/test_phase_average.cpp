@@ -36,3 +36,14 @@ TEST_CASE("phase accumulator refuses bad phases and lengths") {
   CHECK_THROWS_AS(acc.add(0, {0, 0, 0, 0}, {1.0}), shaken::InvalidParameter);
   CHECK_THROWS_AS(PhaseAccumulator(0, 3), shaken::InvalidParameter);
 }
+
+TEST_CASE("phase accumulator state round-trips exactly through raw/restore") {
+  PhaseAccumulator a(2, 2), b(2, 2);
+  a.add(0, {0.1, 0.2}, {3.0, 1.0});
+  a.add(1, {1.0 / 3.0, 5.0});
+  b.restore(a.raw_sums(), a.raw_weights(), a.raw_samples());
+  CHECK(b.mean() == a.mean());
+  CHECK(b.mean(1) == a.mean(1));
+  CHECK(b.samples(0) == 1);
+  CHECK_THROWS_AS(b.restore({1.0}, {1.0}, {1}), shaken::InvalidParameter);
+}

@@ -54,6 +54,22 @@ class PhaseAccumulator {
     ++samples_[phase];
   }
 
+  /// Raw accumulator state (Σ w x, Σ w per phase and bin, samples per phase), e.g. for
+  /// a checkpoint; `restore` puts it back exactly.
+  const std::vector<double>& raw_sums() const noexcept { return sum_; }
+  const std::vector<double>& raw_weights() const noexcept { return weight_; }
+  const std::vector<std::size_t>& raw_samples() const noexcept { return samples_; }
+  void restore(std::vector<double> sums, std::vector<double> weights,
+               std::vector<std::size_t> samples) {
+    if (sums.size() != sum_.size() || weights.size() != weight_.size() ||
+        samples.size() != samples_.size())
+      throw InvalidParameter("accumulator state", std::to_string(sums.size()) + " values",
+                             "exactly " + std::to_string(sum_.size()) + " values");
+    sum_ = std::move(sums);
+    weight_ = std::move(weights);
+    samples_ = std::move(samples);
+  }
+
   /// Mean at one phase.
   std::vector<double> mean(std::size_t phase) const {
     if (phase >= n_phases_)

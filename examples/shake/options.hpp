@@ -1,0 +1,130 @@
+#pragma once
+// Options of the `shake` subcommands, with the reference study's values as defaults.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <shaken/core/error.hpp>
+#include <shaken/core/shaking.hpp>
+
+#include "study.hpp"
+
+namespace shake {
+
+/// One (S, Γ) or (Γ, f*) point of a study.
+struct PointOptions {
+  std::optional<double> S, Gamma, fstar;
+  double H = 4.30;       ///< poured depth; also the length in f* = f sqrt(H/g)
+  double e = 0.9;        ///< normal restitution coefficient
+  Protocol protocol;
+  std::string out;       ///< output folder ("" = derived from the parameters)
+  std::uint64_t seed = 1;
+  std::string resume;    ///< folder of a killed run to continue
+  double checkpoint_seconds = 300.0;  ///< wall-time interval between checkpoints
+
+  /// The shaking parameters from exactly two of S, Γ, f*.
+  shaken::Shaking shaking() const {
+    const int given = S.has_value() + Gamma.has_value() + fstar.has_value();
+    if (given != 2)
+      throw shaken::InvalidParameter("S/Gamma/fstar", std::to_string(given) + " given",
+                                     "exactly two of --S, --Gamma, --fstar");
+    if (S && Gamma) return shaken::Shaking::from_S_Gamma(*S, *Gamma, H);
+    if (Gamma && fstar) return shaken::Shaking::from_Gamma_fstar(*Gamma, *fstar, H);
+    // S and f*: Γ = f* sqrt(4π² S / H)
+    shaken::require_positive("S", *S);
+    shaken::require_positive("fstar", *fstar);
+    shaken::require_positive("H", H);
+    return shaken::Shaking::from_S_Gamma(*S, *fstar * std::sqrt(4.0 * M_PI * M_PI * *S / H), H);
+  }
+};
+
+struct MdOptions : PointOptions {
+  int dim = 3;
+  double Lx = 22.0, Ly = 22.0;   ///< horizontal box (periodic)
+  double ceiling = 320.0;        ///< lab-frame ceiling height
+  double bin = 0.5;              ///< histogram bin width
+  std::string restitution = "velocity";  ///< velocity | constant | elastic
+  std::string queue = "calendar";        ///< calendar | heap
+};
+
+struct HydroOptions : PointOptions {
+  int grid_dim = 1;              ///< 1 (column mode, physics.md §4.7), 2 or 3
+  std::string scheme = "R";      ///< R (reference) or M (finite volume)
+  double Lx = 22.0, Ly = 22.0;
+  double Lz = 320.0;             ///< plate-frame height of the ceiling
+  double dz = 0.25, dx = 2.0;
+  std::string pressure_factor = "two";   ///< two | one_plus_e (physics.md §3.4)
+  std::string transport = "reference";   ///< reference | enskog_full
+  bool e_T = true;                       ///< temperature-dependent restitution
+  double lab_dz = 0.25;                  ///< lab-frame output grid spacing
+};
+
+// JSON form of the options (run.json), so that `--resume DIR` needs nothing else.
+// Only what determines the results is included; out/resume/checkpoint_seconds are not.
+namespace detail {
+inline nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+inline std::optional<double> opt(const nlohmann::json& j) {
+  return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+}
+}  // namespace detail
+
+inline void to_json(nlohmann::json& j, const PointOptions& o) {
+  j = {{"S", detail::opt(o.S)}, {"Gamma", detail::opt(o.Gamma)}, {"fstar", detail::opt(o.fstar)},
+       {"H", o.H}, {"e", o.e}, {"transient", o.protocol.transient}, {"cycles", o.protocol.sampled},
+       {"phases", o.protocol.phases}, {"seed", o.seed}};
+}
+inline void from_json(const nlohmann::json& j, PointOptions& o) {
+  o.S = detail::opt(j.at("S"));
+  o.Gamma = detail::opt(j.at("Gamma"));
+  o.fstar = detail::opt(j.at("fstar"));
+  j.at("H").get_to(o.H);
+  j.at("e").get_to(o.e);
+  j.at("transient").get_to(o.protocol.transient);
+  j.at("cycles").get_to(o.protocol.sampled);
+  j.at("phases").get_to(o.protocol.phases);
+  j.at("seed").get_to(o.seed);
+}
+inline void to_json(nlohmann::json& j, const MdOptions& o) {
+  to_json(j, static_cast<const PointOptions&>(o));
+  j.update({{"method", "md"}, {"dim", o.dim}, {"Lx", o.Lx}, {"Ly", o.Ly}, {"ceiling", o.ceiling},
+            {"bin", o.bin}, {"restitution", o.restitution}, {"queue", o.queue}});
+}
+inline void from_json(const nlohmann::json& j, MdOptions& o) {
+  from_json(j, static_cast<PointOptions&>(o));
+  j.at("dim").get_to(o.dim);
+  j.at("Lx").get_to(o.Lx);
+  j.at("Ly").get_to(o.Ly);
+  j.at("ceiling").get_to(o.ceiling);
+  j.at("bin").get_to(o.bin);
+  j.at("restitution").get_to(o.restitution);
+  j.at("queue").get_to(o.queue);
+}
+inline void to_json(nlohmann::json& j, const HydroOptions& o) {
+  to_json(j, static_cast<const PointOptions&>(o));
+  j.update({{"method", "hydro"}, {"grid_dim", o.grid_dim}, {"scheme", o.scheme}, {"Lx", o.Lx},
+            {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
+            {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
+            {"lab_dz", o.lab_dz}});
+}
+inline void from_json(const nlohmann::json& j, HydroOptions& o) {
+  from_json(j, static_cast<PointOptions&>(o));
+  j.at("grid_dim").get_to(o.grid_dim);
+  j.at("scheme").get_to(o.scheme);
+  j.at("Lx").get_to(o.Lx);
+  j.at("Ly").get_to(o.Ly);
+  j.at("Lz").get_to(o.Lz);
+  j.at("dz").get_to(o.dz);
+  j.at("dx").get_to(o.dx);
+  j.at("pressure_factor").get_to(o.pressure_factor);
+  j.at("transport").get_to(o.transport);
+  j.at("e_T").get_to(o.e_T);
+  j.at("lab_dz").get_to(o.lab_dz);
+}
+
+/// Protocol lengths: the paper's (150 + 100 cycles) or the quick one.
+inline Protocol quick_protocol() { return Protocol{30, 20, 8}; }
+
+}  // namespace shake

@@ -1,0 +1,57 @@
+#pragma once
+// Checkpoint and resume for `shake` runs.
+//  * The run folder holds run.json (the options of the run, written once at the start)
+//    and checkpoint.bin (the engine's and the recorder's full state, written atomically at
+//    cycle boundaries every --checkpoint-seconds of wall time, and on SIGINT/SIGTERM).
+//  * `--resume DIR` reads the options from DIR/run.json and the state from
+//    DIR/checkpoint.bin (refused if its kind, version, parameters or checksum do not match)
+//    and continues; the result tables are bit-identical to those of an uninterrupted run
+//    (the manifest's wall time naturally differs).
+//  * On SIGINT/SIGTERM the run finishes the current cycle, writes a checkpoint and exits
+//    with status 130 (the conventional 128 + SIGINT) so that a caller can resume it.
+
+#include <csignal>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <shaken/io/atomic_file.hpp>
+#include <shaken/io/checkpoint.hpp>
+
+namespace shake {
+
+/// Thrown after a checkpoint was written because a stop signal arrived.
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(const std::string& dir)
+      : std::runtime_error("interrupted; checkpoint written, continue with --resume " + dir) {}
+};
+
+namespace detail {
+inline volatile std::sig_atomic_t stop_flag = 0;
+inline void on_signal(int) { stop_flag = 1; }
+}  // namespace detail
+
+/// Installs the SIGINT/SIGTERM handlers (once per process).
+inline void install_stop_handlers() {
+  std::signal(SIGINT, detail::on_signal);
+  std::signal(SIGTERM, detail::on_signal);
+}
+inline bool stop_requested() noexcept { return detail::stop_flag != 0; }
+
+inline std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
+  return dir / "checkpoint.bin";
+}
+
+/// Reads DIR/run.json (the options a run started with); IoError if absent or malformed.
+inline nlohmann::json read_run_options(const std::filesystem::path& dir) {
+  const auto path = dir / "run.json";
+  const std::string text = shaken::io::read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw shaken::io::IoError("shaken: malformed " + path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace shake

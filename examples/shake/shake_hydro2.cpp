@@ -1,0 +1,13 @@
+// `shake hydro --grid-dim 2`.
+#include "shake_hydro.hpp"
+#include "shake_hydro_impl.hpp"
+
+namespace shake {
+
+template <>
+nlohmann::json run_hydro_dim<2>(const HydroOptions& o, bool show_progress) {
+  namespace hy = shaken::hydro;
+  return run_hydro_impl<2, hy::scheme::Reference, hy::step::AdaptiveEuler>(o, show_progress);
+}
+
+}  // namespace shake

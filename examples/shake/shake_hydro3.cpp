@@ -1,0 +1,13 @@
+// `shake hydro --grid-dim 3`.
+#include "shake_hydro.hpp"
+#include "shake_hydro_impl.hpp"
+
+namespace shake {
+
+template <>
+nlohmann::json run_hydro_dim<3>(const HydroOptions& o, bool show_progress) {
+  namespace hy = shaken::hydro;
+  return run_hydro_impl<3, hy::scheme::Reference, hy::step::AdaptiveEuler>(o, show_progress);
+}
+
+}  // namespace shake

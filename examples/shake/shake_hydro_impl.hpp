@@ -1,0 +1,213 @@
+#pragma once
+// `shake hydro`: one continuum run under the study protocol on a 1-D (column), 2-D or
+// 3-D grid with the 3-D Jenkins–Richman sphere model. Included by shake_hydro<D>.cpp.
+//
+// Per sample: the horizontally averaged plate-frame profile; z_max from the plate-frame
+// ν on the native grid plus z_p(t_j) (physics.md §5.3); ν and T mapped to the lab grid
+// Z_k = k lab_dz (§5.2) and recorded, T weighted by n (docs/choices.md).
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <shaken/analysis/lab_frame.hpp>
+#include <shaken/analysis/zmax.hpp>
+#include <shaken/core/layer.hpp>
+#include <shaken/hydro.hpp>
+
+#include "output.hpp"
+#include "progress.hpp"
+#include "resume.hpp"
+#include "runs.hpp"
+
+namespace shake {
+
+/// Column mass M = N/(Lx Ly) of the MD layer with the same box and poured depth, so that
+/// both methods simulate the same amount of material (4.7748 for the reference layer).
+inline double column_mass_of(const HydroOptions& o) {
+  return shaken::Layer<3>::from_poured_depth({o.Lx, o.Ly}, o.Lz, o.H).column_density();
+}
+
+template <int GD, class Scheme, class Stepper>
+nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
+  namespace fs = std::filesystem;
+  namespace hy = shaken::hydro;
+  using Model = hy::model::Spheres;
+  using Solver = hy::Solver<GD, Model, Scheme, Stepper>;
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  const shaken::Shaking s = o.shaking();
+  typename Solver::ParamsType p;
+  p.shaking = s;
+  p.column_mass = column_mass_of(o);
+  p.Lz = o.Lz;
+  p.dz = o.dz;
+  if constexpr (GD >= 2) {
+    p.box[0] = o.Lx;
+    p.dx[0] = o.dx;
+  }
+  if constexpr (GD >= 3) {
+    p.box[1] = o.Ly;
+    p.dx[1] = o.dx;
+  }
+  p.model.e = o.e;
+  p.model.pressure_factor =
+      o.pressure_factor == "two" ? hy::model::PressureFactor::two : hy::model::PressureFactor::one_plus_e;
+  p.model.transport = o.transport == "reference" ? hy::model::Transport::reference : hy::model::Transport::enskog_full;
+  p.model.restitution_T_dependence = o.e_T;
+  p.seed = o.seed;
+  p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
+  p.threads = 1;
+
+  const fs::path dir = o.out.empty() ? fs::path("out/hydro") / case_name(s.S, s.Gamma) : fs::path(o.out);
+  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme;
+  const std::string fingerprint = nlohmann::json(o).dump();
+
+  Solver solver(p);
+  const auto& grid = solver.grid();
+  const shaken::analysis::UniformGrid plate_grid{grid.z0, grid.dz(), static_cast<std::size_t>(grid.nz())};
+  const shaken::analysis::UniformGrid lab_grid{
+      0.0, o.lab_dz, static_cast<std::size_t>(std::floor((o.Lz + 2.0 * s.amplitude) / o.lab_dz + 1e-9)) + 1};
+  std::vector<double> heights(lab_grid.n);
+  for (std::size_t k = 0; k < lab_grid.n; ++k) heights[k] = lab_grid.z(k);
+  StudyRecorder rec(o.protocol, heights);
+
+  std::int64_t cycles_done = 0;
+  double wall_before = 0.0;
+  if (!o.resume.empty()) {
+    const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
+    shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
+    typename Solver::StateType st = solver.state();
+    for (auto& f : st.fields) {
+      const auto v = r.get_vector<double>();
+      f.assign(v.begin(), v.end());
+    }
+    st.time = r.get<double>();
+    st.dt = r.get<double>();
+    st.steps = r.get<std::uint64_t>();
+    st.mass_target = r.get<double>();
+    st.plate_stress_integral = r.get<double>();
+    st.ceiling_stress_integral = r.get<double>();
+    st.stress_time = r.get<double>();
+    cycles_done = r.get<std::int64_t>();
+    wall_before = r.get<double>();
+    rec.load(r);
+    solver.restore(st);
+  } else {
+    fs::create_directories(dir);
+    write_json(dir / "run.json", nlohmann::json(o));
+  }
+  auto write_checkpoint = [&] {
+    shaken::io::BinaryWriter w;
+    const auto& st = solver.state();
+    for (const auto& f : st.fields) w.put(std::vector<double>(f.begin(), f.end()));
+    w.put(st.time);
+    w.put(st.dt);
+    w.put(st.steps);
+    w.put(st.mass_target);
+    w.put(st.plate_stress_integral);
+    w.put(st.ceiling_stress_integral);
+    w.put(st.stress_time);
+    w.put(cycles_done);
+    w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    rec.save(w);
+    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
+  };
+  auto advance = [&](double t) {
+    try {
+      solver.advance_to(t);
+    } catch (const hy::SolverFault& e) {
+      throw std::runtime_error(std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
+                               (fs::exists(checkpoint_path(dir)) ? checkpoint_path(dir).string() : "none") + ")");
+    }
+  };
+
+  install_stop_handlers();
+  const std::int64_t total = o.protocol.transient + o.protocol.sampled;
+  const std::size_t n_samples = o.protocol.samples();
+  std::size_t next_sample = rec.zmax().size();
+  Progress bar("hydro " + case_name(s.S, s.Gamma), static_cast<double>(total), show_progress);
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  std::uint64_t steps_at_sampling = 0;
+  for (std::int64_t c = cycles_done + 1; c <= total; ++c) {
+    const double t_end = static_cast<double>(c) / s.frequency;
+    for (; next_sample < n_samples && o.protocol.sample_time(next_sample, s.frequency) <= t_end; ++next_sample) {
+      const double t = o.protocol.sample_time(next_sample, s.frequency);
+      advance(t);
+      if (next_sample == 0) {
+        solver.reset_stress_average();  // §6.11: stresses averaged over the sampled cycles
+        steps_at_sampling = solver.steps();
+      }
+      const auto h = solver.profile();
+      const double zmax = shaken::analysis::height_of_maximum(plate_grid, h.nu) + h.plate_z;
+      const auto nu_lab = shaken::analysis::to_lab_frame(plate_grid, h.nu, h.plate_z, lab_grid);
+      const auto n_lab = shaken::analysis::to_lab_frame(plate_grid, h.n, h.plate_z, lab_grid);
+      const auto T_lab = shaken::analysis::to_lab_frame(plate_grid, h.T, h.plate_z, lab_grid);
+      rec.add_sample(next_sample, nu_lab, zmax, h.plate_z);
+      rec.add_field(next_sample, "T", T_lab, n_lab);
+    }
+    advance(t_end);
+    cycles_done = c;
+    bar.update(static_cast<double>(c));
+    const bool stop = stop_requested();
+    if (stop || (c < total && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
+                                  o.checkpoint_seconds)) {
+      write_checkpoint();
+      last_checkpoint = std::chrono::steady_clock::now();
+      if (stop) throw Interrupted(dir.string());
+    }
+  }
+  bar.finish();
+
+  RunProfiles prof;
+  prof.z = heights;
+  prof.nu = rec.nu().mean();
+  prof.T = rec.field("T").mean();
+  mask_temperature(prof.T, prof.nu);
+  for (int ph = 0; ph < o.protocol.phases; ++ph) {
+    prof.nu_phase.push_back(rec.nu().mean(ph));
+    auto T = rec.field("T").mean(ph);
+    mask_temperature(T, prof.nu_phase.back());
+    prof.T_phase.push_back(T);
+  }
+
+  nlohmann::json m = base_manifest("hydro", s, o.protocol);
+  const auto stress = solver.stress_average();
+  const auto& dg = solver.diagnostics();
+  m["grid_dim"] = GD;
+  m["scheme"] = o.scheme;
+  m["column_mass"] = p.column_mass;
+  m["Lz"] = o.Lz;
+  m["dz"] = o.dz;
+  m["dx"] = o.dx;
+  m["e"] = o.e;
+  m["pressure_factor"] = o.pressure_factor;
+  m["transport"] = o.transport;
+  m["e_T"] = o.e_T;
+  m["seed"] = o.seed;
+  m["steps"] = solver.steps();
+  m["steps_per_cycle_sampled"] =
+      static_cast<double>(solver.steps() - steps_at_sampling) / o.protocol.sampled;
+  m["checks"] = {
+      {"stress_balance_over_weight", (stress.plate - stress.ceiling) / p.column_mass},
+      {"column_mass_relative_error", (solver.column_mass() - p.column_mass) / p.column_mass},
+      {"max_abs_mass_correction", dg.max_abs_mass_correction},
+      {"negative_T_steps", dg.negative_T.count},
+      {"density_floor_hits", dg.density_floor.count}};
+  m["summary"] = write_run_tables(dir, prof, rec, s);
+  m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  write_json(dir / "manifest.json", m);
+  std::error_code ec;
+  fs::remove(checkpoint_path(dir), ec);
+  if (show_progress)
+    std::fprintf(stderr, "shake hydro: %s: %llu steps, z_max = %.2f +- %.2f, stress/weight = %.4f, %.0f s -> %s\n",
+                 case_name(s.S, s.Gamma).c_str(), static_cast<unsigned long long>(solver.steps()),
+                 m["summary"]["zmax_mean"].get<double>(), m["summary"]["zmax_std"].get<double>(),
+                 m["checks"]["stress_balance_over_weight"].get<double>(), m["wall_time_s"].get<double>(),
+                 dir.c_str());
+  return m;
+}
+
+}  // namespace shake

@@ -1,0 +1,262 @@
+// `shake sweep` and `shake reproduce`: many points, run `jobs` at a time on worker threads
+// (each run is single-threaded and owns its engine), longest first.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <shaken/analysis/compare.hpp>
+#include <shaken/io/atomic_file.hpp>
+#include <shaken/io/csv.hpp>
+
+#include "output.hpp"
+#include "runs.hpp"
+
+namespace fs = std::filesystem;
+
+namespace shake {
+
+std::string case_name(double S, double Gamma) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "S%g_G%g", S, Gamma);
+  return buf;
+}
+
+namespace {
+
+struct Task {
+  std::string label;
+  double cost;  ///< estimated relative cost, for longest-first ordering
+  std::function<nlohmann::json()> run;
+};
+
+/// Runs tasks on `jobs` threads, longest first; a failed task is reported and the others
+/// go on. Returns the manifests (null for failed tasks) in the order given.
+std::vector<nlohmann::json> run_tasks(std::vector<Task> tasks, int jobs) {
+  std::vector<std::size_t> order(tasks.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto a, auto b) { return tasks[a].cost > tasks[b].cost; });
+  std::vector<nlohmann::json> results(tasks.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  std::vector<std::string> failures;
+  auto worker = [&] {
+    for (std::size_t n; (n = next.fetch_add(1)) < order.size();) {
+      const Task& t = tasks[order[n]];
+      {
+        std::lock_guard lock(print);
+        std::fprintf(stderr, "shake: start %s\n", t.label.c_str());
+      }
+      try {
+        results[order[n]] = t.run();
+        std::lock_guard lock(print);
+        std::fprintf(stderr, "shake: done  %s (%zu/%zu, %.0f s)\n", t.label.c_str(), ++done, tasks.size(),
+                     results[order[n]].value("wall_time_s", 0.0));
+      } catch (const std::exception& e) {
+        std::lock_guard lock(print);
+        ++done;
+        failures.push_back(t.label + ": " + e.what());
+        std::fprintf(stderr, "shake: FAILED %s: %s\n", t.label.c_str(), e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < std::max(1, jobs); ++i) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (!failures.empty()) {
+    std::string all;
+    for (auto& f : failures) all += "\n  " + f;
+    throw std::runtime_error(std::to_string(failures.size()) + " run(s) failed:" + all);
+  }
+  return results;
+}
+
+double hydro_cost(const shaken::Shaking& s, const Protocol& p) {
+  return (p.transient + p.sampled) / s.frequency;  // time units to integrate
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> run_sweep(const SweepOptions& o) {
+  if (o.gammas.empty()) throw shaken::InvalidParameter("Gammas", "(none)", "at least one value");
+  std::vector<Task> tasks;
+  for (double G : o.gammas) {
+    HydroOptions h = o.point;
+    h.Gamma = G;
+    h.fstar.reset();
+    if (!h.S) throw shaken::InvalidParameter("S", "(missing)", "a sweep needs --S");
+    const shaken::Shaking s = h.shaking();  // validates
+    const std::string base = o.point.out.empty() ? "out/sweep/S" + std::to_string(int(*h.S)) : o.point.out;
+    char g[32];
+    std::snprintf(g, sizeof g, "G%g", G);
+    h.out = (fs::path(base) / g).string();
+    tasks.push_back({"hydro " + case_name(*h.S, G), hydro_cost(s, h.protocol),
+                     [h] { return run_hydro(h, false); }});
+  }
+  return run_tasks(std::move(tasks), o.jobs);
+}
+
+namespace {
+
+const double paper_gammas[] = {2.84, 5.68, 28.3, 56.5};
+const double sweep_gammas[] = {2.84, 4.0, 5.68, 8.0, 11.3, 12.9, 14.2, 15.5, 17.0, 18.5,
+                               20.0, 24.0, 28.3, 35.0, 42.0, 49.0, 56.5};
+
+fs::path sweep_dir(const fs::path& root, double S, double G) {
+  char s[32], g[32];
+  std::snprintf(s, sizeof s, "S%g", S);
+  std::snprintf(g, sizeof g, "G%g", G);
+  return root / "sweep" / s / g;
+}
+
+struct CaseResult {
+  double S, Gamma;
+  nlohmann::json md, hydro;
+  shaken::analysis::ProfileDistance distance;
+  bool have_distance = false;
+};
+
+/// MD histogram vs continuum lab-frame profile, time-averaged ν over 0 <= z <= 40.
+shaken::analysis::ProfileDistance md_vs_continuum(const fs::path& md_dir, const fs::path& hy_dir,
+                                                  double bin) {
+  const auto md = shaken::io::read_csv(md_dir / "profile_mean.csv");
+  const auto hy = shaken::io::read_csv(hy_dir / "profile_mean.csv");
+  shaken::analysis::Histogram h;
+  h.width = bin;
+  h.edge0 = md.column("z").front() - 0.5 * bin;  // z holds bin centres
+  h.values = md.column("nu");
+  const auto& z = hy.column("z");
+  shaken::analysis::UniformGrid g{z.front(), z[1] - z[0], z.size()};
+  return shaken::analysis::profile_distance(h, g, hy.column("nu"), 0.0, 40.0);
+}
+
+std::string fmt(double v, const char* f = "%.3f") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+int run_reproduce(const ReproduceOptions& o) {
+  const fs::path root = o.out;
+  fs::create_directories(root);
+  const Protocol protocol = o.quick ? quick_protocol() : Protocol{};
+  std::vector<Task> tasks;
+  std::vector<CaseResult> cases;
+  for (double S : {8.0, 50.0})
+    for (double G : paper_gammas) cases.push_back({S, G, {}, {}, {}, false});
+
+  // Continuum: every sweep point (the four paper values of Γ are among them; their
+  // folders are linked as hydro/<case> for Figs. 1-2).
+  if (o.hydro || o.sweeps) {
+    for (double S : {8.0, 50.0})
+      for (double G : sweep_gammas) {
+        const bool paper = std::find(std::begin(paper_gammas), std::end(paper_gammas), G) !=
+                           std::end(paper_gammas);
+        if (!o.sweeps && !paper) continue;
+        HydroOptions h;
+        h.S = S;
+        h.Gamma = G;
+        h.protocol = protocol;
+        h.out = sweep_dir(root, S, G).string();
+        tasks.push_back({"hydro " + case_name(S, G), hydro_cost(h.shaking(), protocol),
+                         [h] { return run_hydro(h, false); }});
+      }
+  }
+  if (o.md) {
+    for (const auto& c : cases) {
+      MdOptions m;
+      m.S = c.S;
+      m.Gamma = c.Gamma;
+      m.protocol = protocol;
+      m.seed = o.seed;
+      m.out = (root / "md" / case_name(c.S, c.Gamma)).string();
+      // MD cost grows with the simulated time; weight it above the continuum's.
+      tasks.push_back({"md " + case_name(c.S, c.Gamma), 4.0 * hydro_cost(m.shaking(), protocol),
+                       [m] { return run_md(m, false); }});
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  run_tasks(std::move(tasks), o.jobs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Link the paper cases' continuum folders as hydro/<case>.
+  fs::create_directories(root / "hydro");
+  for (const auto& c : cases) {
+    const fs::path link = root / "hydro" / case_name(c.S, c.Gamma);
+    const fs::path target = fs::path("..") / fs::relative(sweep_dir(root, c.S, c.Gamma), root);
+    std::error_code ec;
+    fs::remove(link, ec);
+    if (fs::exists(sweep_dir(root, c.S, c.Gamma))) fs::create_directory_symlink(target, link);
+  }
+
+  // The table: z_max from both methods and the MD-vs-continuum distance.
+  nlohmann::json results = nlohmann::json::array();
+  std::ostringstream md;
+  md << "| S | Γ | f* | z̄_max MD | σ_zmax MD | z̄_max continuum | σ_zmax continuum | "
+        "max abs Δν (z ≤ 40) | mean abs Δν |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (auto& c : cases) {
+    const fs::path mdd = root / "md" / case_name(c.S, c.Gamma);
+    const fs::path hyd = sweep_dir(root, c.S, c.Gamma);
+    auto load = [](const fs::path& d) {
+      return fs::exists(d / "manifest.json")
+                 ? nlohmann::json::parse(shaken::io::read_file(d / "manifest.json"))
+                 : nlohmann::json();
+    };
+    c.md = load(mdd);
+    c.hydro = load(hyd);
+    if (!c.md.is_null() && !c.hydro.is_null()) {
+      c.distance = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5));
+      c.have_distance = true;
+    }
+    auto z = [](const nlohmann::json& m, const char* k) {
+      return m.is_null() ? std::string("—") : fmt(m["summary"][k].get<double>(), "%.2f");
+    };
+    const double fstar = shaken::Shaking::from_S_Gamma(c.S, c.Gamma, 4.30).fstar;
+    md << "| " << c.S << " | " << c.Gamma << " | " << fmt(fstar, "%.3f") << " | " << z(c.md, "zmax_mean")
+       << " | " << z(c.md, "zmax_std") << " | " << z(c.hydro, "zmax_mean") << " | "
+       << z(c.hydro, "zmax_std") << " | "
+       << (c.have_distance ? fmt(c.distance.max_abs) + " (z = " + fmt(c.distance.z_at_max, "%.2f") + ")" : "—")
+       << " | " << (c.have_distance ? fmt(c.distance.mean_abs) : "—") << " |\n";
+    nlohmann::json r = {{"S", c.S}, {"Gamma", c.Gamma}, {"fstar", fstar}};
+    if (!c.md.is_null()) r["md"] = c.md["summary"];
+    if (!c.hydro.is_null()) r["hydro"] = c.hydro["summary"];
+    if (c.have_distance)
+      r["distance"] = {{"max_abs", c.distance.max_abs}, {"mean_abs", c.distance.mean_abs},
+                       {"z_at_max", c.distance.z_at_max}, {"bins", c.distance.bins}};
+    results.push_back(r);
+  }
+  nlohmann::json summary = {{"protocol", o.quick ? "quick" : "full"},
+                            {"transient_cycles", protocol.transient},
+                            {"sampled_cycles", protocol.sampled},
+                            {"wall_time_s", wall},
+                            {"cases", results}};
+  write_json(root / "results.json", summary);
+  shaken::io::write_file_atomically(
+      root / "results.md", "# Reproduction (" + std::string(o.quick ? "quick" : "full") + " protocol: " +
+                               std::to_string(protocol.transient) + " transient + " +
+                               std::to_string(protocol.sampled) + " sampled cycles, wall time " +
+                               fmt(wall, "%.0f") + " s)\n\n" + md.str());
+  std::printf("%s", md.str().c_str());
+
+  if (o.figures) {
+    const std::string cmd = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR +
+                            "/scripts/plot_figures.py' '" + root.string() + "'";
+    if (std::system(cmd.c_str()) != 0) {
+      std::fprintf(stderr, "shake: the figure script failed: %s\n", cmd.c_str());
+      return 4;
+    }
+  }
+  std::printf("shake: results in %s (results.md, results.json, figures/)\n", root.c_str());
+  return 0;
+}
+
+}  // namespace shake
