@@ -6,3 +6,4 @@ shaken_add_tests(hydro_physics_tests LABEL hydro
   SOURCES test_haff.cpp test_hydrostatic.cpp test_sound.cpp)
 shaken_add_tests(hydro_dims_tests LABEL hydro SOURCES test_dims.cpp)
 shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation.cpp)
+shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)

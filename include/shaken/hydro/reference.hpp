@@ -26,25 +26,10 @@
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
 #include "shaken/hydro/simd.hpp"
+#include "shaken/hydro/step.hpp"
 
 namespace shaken::hydro {
 
-namespace step {
-/// Forward Euler with the adaptive step of physics.md §4.3 (scheme R).
-struct AdaptiveEuler {
-  static constexpr int stages = 1;
-};
-/// Shu–Osher strong-stability-preserving Runge–Kutta schemes (scheme M).
-struct SspRk1 {
-  static constexpr int stages = 1;
-};
-struct SspRk2 {
-  static constexpr int stages = 2;
-};
-struct SspRk3 {
-  static constexpr int stages = 3;
-};
-}  // namespace step
 
 namespace detail {
 
@@ -123,8 +108,11 @@ class ReferenceEngine {
   void renormalise() { renormalise_mass(true); }
   void apply_boundary_conditions() { apply_bc(); }
 
-  /// One time step, not beyond t_stop. Returns the step used.
-  double step(double t_stop, double geff) {
+  /// One time step, not beyond t_stop; geff(t) is the effective gravity. Returns the
+  /// step used.
+  template <class Gravity>
+  double step(double t_stop, const Gravity& gravity) {
+    const double geff = gravity(st_.time);
     const auto& rc = prm_.reference;
     // 1. low-density smoothing of u and T
     if (rc.smoothing) smooth_low_density();

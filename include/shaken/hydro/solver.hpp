@@ -26,6 +26,7 @@
 #include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
+#include "shaken/hydro/muscl.hpp"
 #include "shaken/hydro/reference.hpp"
 
 namespace shaken::hydro {
@@ -78,11 +79,13 @@ class Solver {
     require_finite("t", t);
     if (t < time())
       throw InvalidParameter("t", t, "[time() = " + InvalidParameter::format(time()) + ", inf)");
-    while (engine_.state().time < t) engine_.step(t, effective_gravity(engine_.state().time));
+    const auto g = [this](double tt) { return effective_gravity(tt); };
+    while (engine_.state().time < t) engine_.step(t, g);
   }
   /// One untruncated step.
   void step() {
-    engine_.step(std::numeric_limits<double>::infinity(), effective_gravity(time()));
+    engine_.step(std::numeric_limits<double>::infinity(),
+                 [this](double tt) { return effective_gravity(tt); });
   }
   /// Output hook: advance to each requested time in turn (ascending) and call f(*this).
   template <class F>
