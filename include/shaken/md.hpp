@@ -1,0 +1,15 @@
+#pragma once
+// Event-driven molecular dynamics of smooth inelastic hard rods, disks and spheres.
+#include "shaken/md/cells.hpp"
+#include "shaken/md/check.hpp"
+#include "shaken/md/collide.hpp"
+#include "shaken/md/event.hpp"
+#include "shaken/md/pour.hpp"
+#include "shaken/md/predict.hpp"
+#include "shaken/md/queue/binary_heap.hpp"
+#include "shaken/md/queue/calendar.hpp"
+#include "shaken/md/queue/concept.hpp"
+#include "shaken/md/restitution.hpp"
+#include "shaken/md/sample.hpp"
+#include "shaken/md/simulator.hpp"
+#include "shaken/md/trajectory.hpp"

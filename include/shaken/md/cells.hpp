@@ -1,0 +1,156 @@
+#pragma once
+// Cell list (physics.md §2.5): cells at least σ wide along every axis (slightly wider,
+// so that a contact can never span more than one cell), periodic wrap along horizontal
+// axes (and the vertical one for bulk boxes), a vertical extent [0, height] from the
+// plate's lowest point to the ceiling. Membership is a doubly linked list per cell
+// (O(1) insert/remove, no allocation per event). Memory: 4 bytes per cell + 16 per particle.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shaken/core/error.hpp"
+#include "shaken/core/vec.hpp"
+
+namespace shaken::md {
+
+template <int Dim>
+class CellList {
+ public:
+  static constexpr int n_neighbours = Dim == 1 ? 3 : (Dim == 2 ? 9 : 27);
+
+  CellList() = default;
+  /// lengths: box per axis (vertical = height); periodic: which axes wrap.
+  CellList(const std::array<double, Dim>& lengths, const std::array<bool, Dim>& periodic,
+           std::size_t n_particles) {
+    static const char* names[] = {"Lx", "Ly", "Lz"};
+    std::int64_t total = 1;
+    for (int a = 0; a < Dim; ++a) {
+      len_[a] = lengths[a];
+      periodic_[a] = periodic[a];
+      n_[a] = static_cast<int>(std::floor(lengths[a] / 1.000001));
+      if (n_[a] < 1) n_[a] = 1;
+      if (periodic[a] && n_[a] < 3)
+        throw InvalidParameter(Dim == 1 ? "L" : names[a], lengths[a],
+                               "[3.00001, inf) (periodic axes need 3 cells of width >= sigma)");
+      w_[a] = lengths[a] / n_[a];
+      inv_w_[a] = 1.0 / w_[a];
+      stride_[a] = static_cast<int>(total);
+      total *= n_[a];
+    }
+    if (total > (std::int64_t(1) << 31))
+      throw InvalidParameter("cells", std::to_string(total), "at most 2^31 cells");
+    head_.assign(static_cast<std::size_t>(total), -1);
+    next_.assign(n_particles, -1);
+    prev_.assign(n_particles, -1);
+    cell_.assign(n_particles, 0);
+    coord_.assign(n_particles, {});
+    // Neighbour offsets {-1, 0, 1}^Dim.
+    for (int k = 0; k < n_neighbours; ++k) {
+      int rem = k;
+      for (int a = 0; a < Dim; ++a) {
+        offsets_[k][a] = rem % 3 - 1;
+        rem /= 3;
+      }
+    }
+  }
+
+  int cells(int a) const noexcept { return n_[a]; }
+  double width(int a) const noexcept { return w_[a]; }
+  double length(int a) const noexcept { return len_[a]; }
+  bool periodic(int a) const noexcept { return periodic_[a]; }
+  std::size_t n_cells() const noexcept { return head_.size(); }
+  const std::array<int, Dim>& coord(int i) const noexcept { return coord_[i]; }
+  std::size_t memory_bytes() const noexcept {
+    return head_.capacity() * 4 + next_.capacity() * 4 + prev_.capacity() * 4 +
+           cell_.capacity() * 4 + coord_.capacity() * sizeof(std::array<int, Dim>);
+  }
+
+  /// Cell coordinate containing position x along axis a (clamped into range).
+  int locate(int a, double x) const noexcept {
+    int c = static_cast<int>(std::floor(x * inv_w_[a]));
+    if (c < 0) c = 0;
+    if (c >= n_[a]) c = n_[a] - 1;
+    return c;
+  }
+
+  void clear() {
+    std::fill(head_.begin(), head_.end(), -1);
+  }
+
+  void insert(int i, const std::array<int, Dim>& c) {
+    int flat = 0;
+    for (int a = 0; a < Dim; ++a) flat += c[a] * stride_[a];
+    coord_[i] = c;
+    cell_[i] = flat;
+    prev_[i] = -1;
+    next_[i] = head_[flat];
+    if (next_[i] >= 0) prev_[next_[i]] = i;
+    head_[flat] = i;
+  }
+  void insert_at(int i, const Vec<Dim>& r) {
+    std::array<int, Dim> c;
+    for (int a = 0; a < Dim; ++a) c[a] = locate(a, r[a]);
+    insert(i, c);
+  }
+  void remove(int i) {
+    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
+    else head_[cell_[i]] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  }
+  /// Moves particle i one cell along axis a (dir = ±1). Returns the wrap shift of the
+  /// coordinate (−L, 0 or +L) that the caller must add to the position.
+  double move(int i, int a, int dir) {
+    std::array<int, Dim> c = coord_[i];
+    c[a] += dir;
+    double shift = 0.0;
+    if (c[a] < 0) {
+      c[a] += n_[a];
+      shift = len_[a];
+    } else if (c[a] >= n_[a]) {
+      c[a] -= n_[a];
+      shift = -len_[a];
+    }
+    remove(i);
+    insert(i, c);
+    return shift;
+  }
+
+  /// Calls f(j, shift) for every particle j in the 3^Dim cells around cell c, where shift
+  /// is the periodic image offset to add to j's position.
+  template <class F>
+  void for_neighbours(const std::array<int, Dim>& c, F&& f) const {
+    for (int k = 0; k < n_neighbours; ++k) {
+      int flat = 0;
+      Vec<Dim> shift = Vec<Dim>::Zero();
+      bool skip = false;
+      for (int a = 0; a < Dim; ++a) {
+        int x = c[a] + offsets_[k][a];
+        if (x < 0) {
+          if (!periodic_[a]) { skip = true; break; }
+          x += n_[a];
+          shift[a] = -len_[a];
+        } else if (x >= n_[a]) {
+          if (!periodic_[a]) { skip = true; break; }
+          x -= n_[a];
+          shift[a] = len_[a];
+        }
+        flat += x * stride_[a];
+      }
+      if (skip) continue;
+      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+    }
+  }
+
+ private:
+  std::array<double, Dim> len_{}, w_{}, inv_w_{};
+  std::array<int, Dim> n_{}, stride_{};
+  std::array<bool, Dim> periodic_{};
+  std::array<std::array<int, Dim>, n_neighbours> offsets_{};
+  std::vector<std::int32_t> head_, next_, prev_, cell_;
+  std::vector<std::array<int, Dim>> coord_;
+};
+
+}  // namespace shaken::md

@@ -1,0 +1,154 @@
+#pragma once
+// Collision prediction kernels (physics.md §2.5). Each is a pure function returning the
+// time τ ≥ 0 from "now" to the first contact, or +inf for "never" (or "not before the
+// horizon"). Roots are taken in cancellation-free form; an approaching configuration
+// that already overlaps by round-off gets τ = 0 (stable event detection).
+// docs/md.md derives the plate bound and the cell-crossing quadratic.
+
+#include <cmath>
+#include <limits>
+
+#include "shaken/core/plate.hpp"
+#include "shaken/core/vec.hpp"
+
+namespace shaken::md {
+
+inline constexpr double never = std::numeric_limits<double>::infinity();
+
+/// Pair contact: smallest τ ≥ 0 with |dr + dv τ| = sigma, given relative position dr and
+/// relative velocity dv at the same instant (gravity cancels). Only approaching pairs
+/// (dr·dv < 0) can collide.
+template <int Dim>
+inline double pair_time(const Vec<Dim>& dr, const Vec<Dim>& dv, double sigma) {
+  const double b = dr.dot(dv);
+  if (b >= 0.0) return never;
+  const double c = dr.squaredNorm() - sigma * sigma;
+  if (c <= 0.0) return 0.0;  // overlapping by round-off while approaching
+  const double a = dv.squaredNorm();
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return never;
+  return c / (std::sqrt(disc) - b);  // = (−b − √disc)/a without cancellation
+}
+
+/// First time the height z + v τ − ½ g τ² (g ≥ 0) reaches `level` from below
+/// (level ≥ z), or +inf if it never does. Used for the ceiling and upward cell crossings.
+inline double rise_time(double z, double v, double g, double level) {
+  const double d = level - z;
+  if (d <= 0.0) return v > 0.0 ? 0.0 : never;
+  if (v <= 0.0) return never;
+  const double disc = v * v - 2.0 * g * d;
+  if (disc < 0.0) return never;
+  return 2.0 * d / (v + std::sqrt(disc));
+}
+
+/// First time the height z + v τ − ½ g τ² (g ≥ 0) falls to `level` (level ≤ z). Always
+/// finite if g > 0; for g = 0 only if v < 0.
+inline double fall_time(double z, double v, double g, double level) {
+  const double d = z - level;
+  if (d <= 0.0) {
+    // At or below the level: falling through it now, or (rising, g > 0) the later root,
+    // when it comes back down. This keeps a particle that has just crossed upward from
+    // being sent straight back by round-off.
+    if (v < 0.0) return 0.0;
+    if (g == 0.0) return never;
+    const double disc = v * v + 2.0 * g * d;
+    return disc > 0.0 ? (v + std::sqrt(disc)) / g : 0.0;
+  }
+  if (g == 0.0) return v < 0.0 ? d / -v : never;
+  const double s = std::sqrt(v * v + 2.0 * g * d);
+  return v > 0.0 ? (v + s) / g : 2.0 * d / (s - v);
+}
+
+/// Ceiling at height zc: contact when z + radius = zc.
+inline double ceiling_time(double z, double v, double g, double zc, double radius) {
+  return rise_time(z, v, g, zc - radius);
+}
+
+/// Crossing of a cell's boundaries [lo, hi] along one axis. Horizontal axes: straight
+/// lines (g = 0). Vertical axis: the parabola of free flight. Returns τ and sets `up` to
+/// true if the exit is through hi.
+inline double cell_exit_time(double x, double v, double g, double lo, double hi, bool& up) {
+  const double tu = rise_time(x, v, g, hi);
+  if (tu < never) {
+    up = true;
+    return tu;
+  }
+  up = false;
+  return fall_time(x, v, g, lo);
+}
+
+/// Result of the plate search, with the number of bound evaluations (for tests/benchmarks).
+struct PlateHit {
+  double tau = never;
+  int iterations = 0;
+};
+
+/// Plate contact: earliest root τ ∈ [0, horizon] of
+///   h(τ) = z + v τ − ½ g τ² − radius − z_p(t0 + τ)
+/// with h' < 0 at the root (approaching). Conservative advancement: since
+/// h'' = −g − z̈_p ≥ −(g + Γg) =: −a, h(τ+s) ≥ h + h' s − ½ a s², whose smallest positive
+/// root is a lower bound on the time to contact; step by it until h < tol, then one
+/// Newton step. A root at τ = 0 with h' ≥ 0 (just after an impact) is skipped
+/// automatically. A horizon of +inf is allowed only if g > 0 or the plate moves.
+inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, double g,
+                           double radius, double horizon, double tol = 1e-12) {
+  PlateHit hit;
+  const double a = g + plate.max_acceleration();
+  const double amp = plate.amplitude, om = plate.omega;
+  double tau = 0.0;
+  // Quick reject: if the particle's lowest point on [0, horizon] stays above the top of
+  // the plate's travel, there is no contact (the "plate zone" test, physics.md §2.5).
+  {
+    const double zone = 2.0 * amp + radius;
+    double zmin;
+    if (std::isinf(horizon)) {
+      zmin = (g > 0.0 || v < 0.0) ? -never : z;
+    } else {
+      const double zend = z + v * horizon - 0.5 * g * horizon * horizon;
+      zmin = std::min(z, zend);
+    }
+    if (zmin > zone) return hit;
+    // Start the search where the particle enters the zone.
+    if (z > zone) tau = fall_time(z, v, g, zone);
+  }
+  if (a <= 0.0) {  // no gravity, static plate: straight line
+    const double d = z - radius - amp * (1.0 - std::cos(om * t0));
+    if (v >= 0.0) return hit;
+    hit.tau = d <= 0.0 ? 0.0 : d / -v;
+    if (hit.tau > horizon) hit.tau = never;
+    return hit;
+  }
+  double nudge = 0.0;
+  for (int it = 0; it < 100000; ++it) {
+    if (tau > horizon) return hit;
+    const double ph = om * (t0 + tau);
+    const double c = std::cos(ph), s = std::sin(ph);
+    const double h = z + (v - 0.5 * g * tau) * tau - radius - amp * (1.0 - c);
+    const double hd = v - g * tau - amp * om * s;
+    hit.iterations = it + 1;
+    if (h < tol) {
+      if (hd < 0.0) {
+        // Newton polish (only when the step is tiny: the bound brought us to within tol).
+        const double step = h / hd;
+        if (std::abs(step) < 1e-6) tau = std::max(tau, tau - step);
+        hit.tau = tau <= horizon ? tau : never;
+        if (hit.tau == never) return hit;
+        return hit;
+      }
+      // At contact but separating (or co-moving): skip ahead by the bound for h = 0,
+      // 2h'/a, or by a geometrically growing nudge if that is zero (a particle resting
+      // on a plate that falls away faster than g). The nudge can only step over a
+      // re-contact shallower than ~a·nudge², i.e. within round-off.
+      nudge = nudge == 0.0 ? 1e-13 * (1.0 + tau) : 2.0 * nudge;
+      tau += std::max(2.0 * hd / a, nudge);
+      continue;
+    }
+    nudge = 0.0;
+    const double disc = std::sqrt(hd * hd + 2.0 * a * h);
+    tau += hd >= 0.0 ? (hd + disc) / a : 2.0 * h / (disc - hd);
+  }
+  hit.tau = tau <= horizon ? tau : never;
+  return hit;
+}
+
+}  // namespace shaken::md

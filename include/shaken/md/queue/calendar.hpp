@@ -1,0 +1,208 @@
+#pragma once
+// Event queue policy: a calendar queue / bounded priority queue (Brown 1988; the
+// "bounded PQ" of Paul 2007 and DynamO). Time is cut into buckets of width w; a ring of
+// nb buckets covers the window [cur, cur + nb) of absolute bucket indices, events further
+// ahead wait in an overflow list that is merged once per turn of the ring. Push is O(1);
+// pop scans the current bucket (a few events) for the exact minimum of (time, sequence),
+// so the order is identical to a heap's. The width re-tunes itself from the observed
+// mean time between pops (rebuild when off by more than 2×), giving O(1) amortised cost.
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "shaken/md/event.hpp"
+
+namespace shaken::md::queue {
+
+class Calendar {
+ public:
+  explicit Calendar(double width = 1.0, std::size_t buckets = 1024) { reset(width, buckets); }
+
+  void push(const Event& e) {
+    ++size_;
+    place(e);
+  }
+
+  const Event& top() {
+    find_min();
+    return slots_[cur_ & mask_][min_idx_];
+  }
+
+  Event pop() {
+    find_min();
+    auto& s = slots_[cur_ & mask_];
+    Event e = s[min_idx_];
+    s[min_idx_] = s.back();
+    s.pop_back();
+    --size_;
+    --n_ring_;
+    min_valid_ = false;
+    // Self-tuning from the observed pop rate.
+    if (++pops_ == 1) t_first_ = e.t;
+    if (pops_ >= check_at_) {
+      const double mean_dt = (e.t - t_first_) / static_cast<double>(pops_ - 1);
+      pops_ = 0;
+      if (mean_dt > 0.0 && std::isfinite(mean_dt)) {
+        const double ideal = kPerBucket * mean_dt;
+        const std::size_t want = wanted_buckets();
+        if (ideal > 2.0 * width_ || ideal < 0.5 * width_ || want > 2 * nb_) rebuild(ideal, want);
+      }
+      check_at_ = std::max<std::size_t>(1024, 2 * size_);
+    }
+    return e;
+  }
+
+  bool empty() const noexcept { return size_ == 0; }
+  std::size_t size() const noexcept { return size_; }
+  void clear() {
+    for (auto& s : slots_) s.clear();
+    overflow_.clear();
+    size_ = n_ring_ = 0;
+    cur_ = 0;
+    min_valid_ = false;
+    pops_ = 0;
+    check_at_ = 1024;
+    have_cur_ = false;
+  }
+  /// Hint from the simulator: mean time between pops (e.g. after a rebuild).
+  void tune(double, double mean_dt) {
+    if (mean_dt > 0.0 && std::isfinite(mean_dt)) rebuild(kPerBucket * mean_dt, wanted_buckets());
+  }
+  double width() const noexcept { return width_; }
+  std::size_t buckets() const noexcept { return nb_; }
+  std::size_t memory_bytes() const noexcept {
+    std::size_t b = slots_.capacity() * sizeof(std::vector<Event>) +
+                    overflow_.capacity() * sizeof(Event);
+    for (const auto& s : slots_) b += s.capacity() * sizeof(Event);
+    return b;
+  }
+
+ private:
+  static constexpr double kPerBucket = 2.0;  // target pops per bucket
+
+  std::size_t wanted_buckets() const {
+    return std::bit_ceil(std::max<std::size_t>(1024, 2 * size_));
+  }
+
+  std::int64_t bucket(double t) const {
+    const double b = std::floor(t * inv_width_);
+    if (b > 4e18) return std::int64_t(4e18);
+    if (b < -4e18) return std::int64_t(-4e18);
+    return static_cast<std::int64_t>(b);
+  }
+
+  void place(const Event& e) {
+    std::int64_t b = bucket(e.t);
+    if (!have_cur_) {  // first event after a clear: the window starts here
+      cur_ = b;
+      have_cur_ = true;
+    }
+    if (b <= cur_) {
+      b = cur_;
+      if (min_valid_) {  // keep the cached minimum of the current bucket up to date
+        auto& s = slots_[cur_ & mask_];
+        s.push_back(e);
+        ++n_ring_;
+        if (earlier(e, s[min_idx_])) min_idx_ = s.size() - 1;
+        return;
+      }
+    }
+    if (b < cur_ + static_cast<std::int64_t>(nb_)) {
+      slots_[b & mask_].push_back(e);
+      ++n_ring_;
+    } else {
+      overflow_.push_back(e);
+    }
+  }
+
+  void refill() {  // move overflow events that fall inside the window [cur_, cur_ + nb)
+    const std::int64_t end = cur_ + static_cast<std::int64_t>(nb_);
+    std::size_t k = 0;
+    for (std::size_t n = 0; n < overflow_.size(); ++n) {
+      const Event& e = overflow_[n];
+      const std::int64_t b = bucket(e.t);
+      if (b < end) {
+        slots_[std::max(b, cur_) & mask_].push_back(e);
+        ++n_ring_;
+      } else {
+        overflow_[k++] = e;
+      }
+    }
+    overflow_.resize(k);
+  }
+
+  void find_min() {
+    if (min_valid_) return;
+    while (slots_[cur_ & mask_].empty()) {
+      if (n_ring_ == 0) {  // jump straight to the earliest overflow event
+        std::int64_t b = bucket(overflow_.front().t);
+        for (const Event& e : overflow_) b = std::min(b, bucket(e.t));
+        cur_ = b;
+        refill();
+        continue;
+      }
+      ++cur_;
+      if ((cur_ & mask_) == 0) refill();
+    }
+    const auto& s = slots_[cur_ & mask_];
+    std::size_t m = 0;
+    for (std::size_t n = 1; n < s.size(); ++n)
+      if (earlier(s[n], s[m])) m = n;
+    min_idx_ = m;
+    min_valid_ = true;
+  }
+
+  void reset(double width, std::size_t buckets) {
+    width_ = width;
+    inv_width_ = 1.0 / width;
+    nb_ = std::bit_ceil(std::max<std::size_t>(buckets, 16));
+    mask_ = static_cast<std::int64_t>(nb_ - 1);
+    slots_.assign(nb_, {});
+  }
+
+  void rebuild(double width, std::size_t buckets) {
+    std::vector<Event> all;
+    all.reserve(size_);
+    for (auto& s : slots_) all.insert(all.end(), s.begin(), s.end());
+    all.insert(all.end(), overflow_.begin(), overflow_.end());
+    const std::size_t keep_pops = pops_;
+    const double keep_first = t_first_;
+    const std::size_t keep_check = check_at_;
+    // The new window must start at the earliest pending event so nothing lands behind it.
+    std::sort(all.begin(), all.end(), earlier);
+    if (buckets != nb_) {
+      reset(width, buckets);
+    } else {
+      width_ = width;
+      inv_width_ = 1.0 / width;
+      for (auto& s : slots_) s.clear();
+    }
+    overflow_.clear();
+    size_ = n_ring_ = 0;
+    min_valid_ = false;
+    have_cur_ = false;
+    for (const Event& e : all) push(e);
+    pops_ = keep_pops;
+    t_first_ = keep_first;
+    check_at_ = keep_check;
+  }
+
+  std::vector<std::vector<Event>> slots_;
+  std::vector<Event> overflow_;
+  double width_ = 1.0, inv_width_ = 1.0;
+  std::size_t nb_ = 0;
+  std::int64_t mask_ = 0;
+  std::int64_t cur_ = 0;
+  bool have_cur_ = false;
+  std::size_t size_ = 0, n_ring_ = 0;
+  std::size_t min_idx_ = 0;
+  bool min_valid_ = false;
+  std::size_t pops_ = 0, check_at_ = 1024;
+  double t_first_ = 0.0;
+};
+
+}  // namespace shaken::md::queue

@@ -1,0 +1,173 @@
+#pragma once
+// Lab-frame binning of snapshots (physics.md §2.7). Bins of width Δz (0.5σ by default)
+// on [0, height], counted by particle centres:
+//   n_k = N_k / (C Δz),  ν_k = V_d n_k,
+//   ū_k = Σv / Σ1,  T_k = Σ|v − ū_k|² / (d Σ1),  T_{k,a} = Σ(v_a − ū_{k,a})² / Σ1,
+// with the sums pooled over all snapshots of a phase (phase-resolved) or over all
+// snapshots (time-averaged). Reporting mask: `masked()` returns T = NaN where the averaged
+// ν_k < 0.01 (physics.md §2.7); the raw estimates are always available (NaN where the
+// bin is empty).
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "shaken/core/dim.hpp"
+#include "shaken/core/error.hpp"
+#include "shaken/core/layer.hpp"
+#include "shaken/md/trajectory.hpp"
+
+namespace shaken::md {
+
+struct BinGrid {
+  double z0 = 0.0;     ///< lower edge
+  double width = 0.5;  ///< Δz_b
+  int n = 0;           ///< number of bins
+  double centre(int k) const noexcept { return z0 + (k + 0.5) * width; }
+  /// Bin of height z, or -1 outside [z0, z0 + n Δz).
+  int bin(double z) const noexcept {
+    const double x = (z - z0) / width;
+    if (!(x >= 0.0) || x >= n) return -1;
+    return static_cast<int>(x);
+  }
+  static BinGrid covering(double height, double width = 0.5) {
+    require_positive("bin_width", width);
+    require_positive("height", height);
+    return BinGrid{0.0, width, static_cast<int>(std::ceil(height / width - 1e-12))};
+  }
+};
+
+/// Count of particle centres per bin in one snapshot (ν_k = V_d N_k / (C Δz)).
+template <int Dim>
+std::vector<std::int64_t> count_profile(std::span<const ParticleState<Dim>> ps,
+                                        const BinGrid& grid) {
+  std::vector<std::int64_t> c(static_cast<std::size_t>(grid.n), 0);
+  for (const auto& p : ps) {
+    const int k = grid.bin(p.r[Dim - 1]);
+    if (k >= 0) ++c[static_cast<std::size_t>(k)];
+  }
+  return c;
+}
+
+template <int Dim>
+struct BinnedProfile {
+  std::vector<double> z;                    ///< bin centres
+  std::vector<double> n, nu;                ///< number density, volume fraction
+  std::vector<std::array<double, Dim>> u;   ///< mean velocity
+  std::vector<double> T;                    ///< granular temperature (per dof)
+  std::vector<std::array<double, Dim>> Ta;  ///< per-axis temperatures ⟨(v_a − ū_a)²⟩
+  std::int64_t snapshots = 0;
+
+  /// Copy with T and Ta set to NaN where ν < nu_min (the reporting mask of physics.md §2.7).
+  BinnedProfile masked(double nu_min = 0.01) const {
+    BinnedProfile m = *this;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < nu.size(); ++k)
+      if (!(nu[k] >= nu_min)) {
+        m.T[k] = nan;
+        m.Ta[k].fill(nan);
+      }
+    return m;
+  }
+};
+
+/// Pooled accumulator over snapshots, resolved in `phases` phases (8 per cycle).
+template <int Dim>
+class PhaseAccumulator {
+ public:
+  PhaseAccumulator(const BinGrid& grid, double cross_section, int phases = 8)
+      : grid_(grid), C_(require_positive("cross_section", cross_section)), phases_(phases) {
+    if (phases < 1) throw InvalidParameter("phases", std::to_string(phases), "[1, inf)");
+    const std::size_t m = static_cast<std::size_t>(grid.n) * phases;
+    count_.assign(m, 0.0);
+    sv_.assign(m, {});
+    svv_.assign(m, {});
+    snaps_.assign(static_cast<std::size_t>(phases), 0);
+  }
+  PhaseAccumulator(const Layer<Dim>& layer, double bin_width = 0.5, int phases = 8)
+      : PhaseAccumulator(BinGrid::covering(layer.height, bin_width), layer.cross_section(),
+                         phases) {}
+
+  const BinGrid& grid() const noexcept { return grid_; }
+  int phases() const noexcept { return phases_; }
+
+  void add(std::span<const ParticleState<Dim>> ps, int phase) {
+    if (phase < 0 || phase >= phases_)
+      throw InvalidParameter("phase", std::to_string(phase), "[0, phases)");
+    ++snaps_[static_cast<std::size_t>(phase)];
+    const std::size_t base = static_cast<std::size_t>(phase) * grid_.n;
+    for (const auto& p : ps) {
+      const int k = grid_.bin(p.r[Dim - 1]);
+      if (k < 0) continue;
+      const std::size_t m = base + static_cast<std::size_t>(k);
+      count_[m] += 1.0;
+      for (int a = 0; a < Dim; ++a) {
+        sv_[m][a] += p.v[a];
+        svv_[m][a] += p.v[a] * p.v[a];
+      }
+    }
+  }
+
+  /// Phase-resolved profile (phase in [0, phases)).
+  BinnedProfile<Dim> phase(int ph) const { return reduce(ph, ph + 1); }
+  /// Time-averaged profile (pooled over every snapshot).
+  BinnedProfile<Dim> total() const { return reduce(0, phases_); }
+
+ private:
+  BinnedProfile<Dim> reduce(int p0, int p1) const {
+    BinnedProfile<Dim> out;
+    const std::size_t n = static_cast<std::size_t>(grid_.n);
+    std::int64_t snaps = 0;
+    for (int p = p0; p < p1; ++p) snaps += snaps_[static_cast<std::size_t>(p)];
+    out.snapshots = snaps;
+    out.z.resize(n);
+    out.n.assign(n, 0.0);
+    out.nu.assign(n, 0.0);
+    out.u.assign(n, {});
+    out.T.assign(n, 0.0);
+    out.Ta.assign(n, {});
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < n; ++k) {
+      out.z[k] = grid_.centre(static_cast<int>(k));
+      double c = 0.0;
+      std::array<double, Dim> s{}, ss{};
+      for (int p = p0; p < p1; ++p) {
+        const std::size_t m = static_cast<std::size_t>(p) * n + k;
+        c += count_[m];
+        for (int a = 0; a < Dim; ++a) {
+          s[a] += sv_[m][a];
+          ss[a] += svv_[m][a];
+        }
+      }
+      out.n[k] = snaps > 0 ? c / (static_cast<double>(snaps) * C_ * grid_.width) : 0.0;
+      out.nu[k] = DimTraits<Dim>::particle_volume() * out.n[k];
+      if (c > 0.0) {
+        double T = 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          out.u[k][a] = s[a] / c;
+          out.Ta[k][a] = std::max(0.0, ss[a] / c - out.u[k][a] * out.u[k][a]);
+          T += out.Ta[k][a];
+        }
+        out.T[k] = T / Dim;
+      } else {
+        out.u[k].fill(nan);
+        out.Ta[k].fill(nan);
+        out.T[k] = nan;
+      }
+    }
+    return out;
+  }
+
+  BinGrid grid_;
+  double C_;
+  int phases_;
+  std::vector<double> count_;
+  std::vector<std::array<double, Dim>> sv_, svv_;
+  std::vector<std::int64_t> snaps_;
+};
+
+}  // namespace shaken::md

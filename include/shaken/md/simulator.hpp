@@ -1,0 +1,565 @@
+#pragma once
+// The event-driven MD simulator (physics.md §2), composed at compile time from
+//   Dim          1 (rods), 2 (disks), 3 (spheres)
+//   Restitution  restitution::VelocityDependent (default), Constant, Elastic
+//   Queue        queue::Calendar (default, O(1) amortised) or queue::BinaryHeap
+//   Walls        walls::PlateCeiling (gravity, oscillating plate, fixed ceiling) or
+//                walls::Periodic (every axis periodic, no gravity: bulk tests)
+//
+// Hot loop: compact AoS particle states (r, v, local time), lazy updates, one owned
+// event per particle in the queue (the earliest of its predictions), stale events
+// rejected by 32-bit per-particle collision counters, no virtual calls and no
+// allocation per event. See docs/md.md for the design and its invariants.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "shaken/core/error.hpp"
+#include "shaken/core/layer.hpp"
+#include "shaken/core/plate.hpp"
+#include "shaken/md/cells.hpp"
+#include "shaken/md/collide.hpp"
+#include "shaken/md/event.hpp"
+#include "shaken/md/pour.hpp"
+#include "shaken/md/predict.hpp"
+#include "shaken/md/queue/calendar.hpp"
+#include "shaken/md/queue/concept.hpp"
+#include "shaken/md/restitution.hpp"
+#include "shaken/md/trajectory.hpp"
+
+namespace shaken::md {
+
+namespace walls {
+/// Oscillating plate at the bottom, fixed ceiling at layer.height, gravity g.
+struct PlateCeiling {
+  static constexpr bool periodic_vertical = false;
+};
+/// Fully periodic box (vertical period layer.height); gravity must be 0, no plate.
+struct Periodic {
+  static constexpr bool periodic_vertical = true;
+};
+}  // namespace walls
+
+template <int Dim, class Restitution = restitution::VelocityDependent>
+struct Params {
+  Layer<Dim> layer{};              ///< box, ceiling height (or vertical period), N
+  Restitution restitution{};       ///< restitution law (holds e)
+  Plate plate{};                   ///< plate motion (amplitude 0: static plate)
+  double gravity = 1.0;            ///< g (must be 0 for walls::Periodic)
+  std::uint64_t seed = 1;          ///< initial velocities
+  double temperature = 1.0;        ///< initial T0
+  double lattice_spacing = 1.05;   ///< initial lattice spacing (walls)
+  double sample_start = 0.0;       ///< first sampling time t_0
+  double sample_interval = 0.0;    ///< Δt between samples (0: no sampling)
+  std::int64_t sample_count = -1;  ///< number of samples (-1: unlimited)
+  double cycle_period = 0.0;       ///< cycle length for budget/sync (0: 2π/ω if the plate moves)
+  int sync_every_cycles = 0;       ///< synchronize() every k cycles (0: never)
+
+  void validate(bool periodic_vertical) const {
+    layer.validate();
+    restitution.validate();
+    require_non_negative("gravity", gravity);
+    require_non_negative("plate.amplitude", plate.amplitude);
+    require_non_negative("plate.omega", plate.omega);
+    require_non_negative("temperature", temperature);
+    require_non_negative("sample_interval", sample_interval);
+    require_finite("sample_start", sample_start);
+    require_non_negative("cycle_period", cycle_period);
+    if (sync_every_cycles < 0)
+      throw InvalidParameter("sync_every_cycles", std::to_string(sync_every_cycles), "[0, inf)");
+    if (periodic_vertical) {
+      if (gravity != 0.0) throw InvalidParameter("gravity", gravity, "{0} in a periodic box");
+      if (plate.amplitude != 0.0)
+        throw InvalidParameter("plate.amplitude", plate.amplitude, "{0} in a periodic box");
+    } else {
+      const double need = 2.0 * plate.amplitude + 1.0;
+      if (!(layer.height > need))
+        throw InvalidParameter("height", layer.height,
+                               "(" + InvalidParameter::format(need) + ", inf) (above the plate)");
+    }
+  }
+};
+
+/// Executed events by kind, stale pops and other counters.
+struct Counters {
+  std::uint64_t pair = 0, plate = 0, ceiling = 0, cell = 0, sample = 0, cycle = 0;
+  std::uint64_t stale = 0;            ///< stale events popped and discarded
+  std::uint64_t same_time = 0;        ///< collisions at exactly the previous collision's time
+  std::uint64_t not_approaching = 0;  ///< contact events found separating (no change)
+  std::uint64_t syncs = 0;
+  std::uint64_t hash = 1469598103934665603ull;  ///< FNV-style hash of the executed events
+  std::uint64_t collisions() const noexcept { return pair + plate + ceiling; }
+  std::uint64_t events() const noexcept { return pair + plate + ceiling + cell + sample + cycle; }
+};
+
+/// Cumulative momentum and energy bookkeeping (m = g = σ = 1 unless g is changed).
+struct Diagnostics {
+  double plate_impulse = 0.0;    ///< Σ momentum delivered by the plate to the particles (up)
+  double ceiling_impulse = 0.0;  ///< Σ momentum delivered by the ceiling (downward, > 0)
+  double plate_work = 0.0;       ///< work done by the plate on the particles
+  double dissipated_pair = 0.0;  ///< kinetic energy lost in pair collisions
+  double dissipated_wall = 0.0;  ///< kinetic energy lost in plate and ceiling collisions
+  double virial = 0.0;           ///< Σ over pair collisions of r_ij·Δp_i = σ ½(1+ε)|v_n|
+};
+
+/// Energy budget at a cycle boundary (cumulative values at that time).
+struct CycleBudget {
+  std::int64_t cycle = 0;
+  double time = 0.0;
+  double energy = 0.0;      ///< kinetic + potential Σ(½v² + g z)
+  double plate_work = 0.0;  ///< cumulative
+  double dissipated = 0.0;  ///< cumulative (pair + wall)
+};
+
+/// Everything needed to continue a run bit-identically (after synchronize()).
+template <int Dim>
+struct State {
+  double time = 0.0;
+  std::vector<ParticleState<Dim>> particles;
+  Counters counters{};
+  Diagnostics diagnostics{};
+  std::int64_t next_sample = 0;
+  std::int64_t next_cycle = 1;
+  double initial_energy = 0.0;
+  std::vector<CycleBudget> budget;
+};
+
+/// What a sampling observer sees: every particle advanced to time t.
+template <int Dim>
+struct Snapshot {
+  double time = 0.0;
+  std::int64_t index = 0;  ///< sample number j (t = sample_start + j Δt)
+  std::span<const ParticleState<Dim>> particles;
+};
+
+template <int Dim, RestitutionLaw Restitution = restitution::VelocityDependent,
+          EventQueue Queue = queue::Calendar, class Walls = walls::PlateCeiling>
+  requires SpatialDimension<Dim>
+class EventDriven {
+ public:
+  using params_type = Params<Dim, Restitution>;
+  using state_type = State<Dim>;
+  using Observer = std::function<void(const Snapshot<Dim>&)>;
+  static constexpr int dim = Dim;
+  static constexpr bool periodic_vertical = Walls::periodic_vertical;
+  static constexpr double radius = 0.5;
+
+  explicit EventDriven(const params_type& p) : EventDriven(p, initial_state(p)) {}
+
+  /// Restore from a state (e.g. a checkpoint); calls synchronize().
+  EventDriven(const params_type& p, state_type s) : p_(p) {
+    p_.validate(periodic_vertical);
+    if (static_cast<std::int64_t>(s.particles.size()) != p_.layer.N)
+      throw InvalidParameter("state.particles", std::to_string(s.particles.size()),
+                             "exactly layer.N = " + std::to_string(p_.layer.N) + " particles");
+    g_ = p_.gravity;
+    law_ = p_.restitution;
+    period_ = p_.cycle_period > 0.0
+                  ? p_.cycle_period
+                  : (p_.plate.omega > 0.0 ? 2.0 * std::numbers::pi / p_.plate.omega : 0.0);
+    if constexpr (periodic_vertical) p_.plate = Plate{};
+    plate_ = p_.plate;
+    std::array<double, Dim> len{};
+    std::array<bool, Dim> per{};
+    for (int a = 0; a < Dim - 1; ++a) {
+      len[a] = p_.layer.box[a];
+      per[a] = true;
+    }
+    len[Dim - 1] = p_.layer.height;
+    per[Dim - 1] = periodic_vertical;
+    cells_ = CellList<Dim>(len, per, s.particles.size());
+    ps_ = std::move(s.particles);
+    now_ = s.time;
+    counters_ = s.counters;
+    diag_ = s.diagnostics;
+    next_sample_ = s.next_sample;
+    next_cycle_ = s.next_cycle;
+    budget_ = std::move(s.budget);
+    cnt_.assign(ps_.size(), 0);
+    synchronize();
+    initial_energy_ = s.initial_energy;
+    if (counters_.events() == 0 && s.initial_energy == 0.0) initial_energy_ = energy();
+  }
+
+  static state_type initial_state(const params_type& p) {
+    p.validate(periodic_vertical);
+    PourOptions o;
+    o.spacing = p.lattice_spacing;
+    o.temperature = p.temperature;
+    o.seed = p.seed;
+    o.floor = periodic_vertical ? 0.0 : 2.0 * p.plate.amplitude;
+    o.periodic_vertical = periodic_vertical;
+    state_type s;
+    s.particles = pour<Dim>(p.layer, o);
+    s.time = 0.0;
+    return s;
+  }
+
+  // ------------------------------------------------------------------- running
+  /// Processes every event with time <= t_end; afterwards time() == t_end.
+  void run_until(double t_end) {
+    while (!queue_.empty() && queue_.top().t <= t_end) step();
+    if (t_end > now_) now_ = t_end;
+  }
+  /// Runs k plate cycles (or k cycle_period) from the current time.
+  void run_cycles(double k) {
+    if (!(period_ > 0.0)) throw InvalidParameter("cycle_period", period_, "(0, inf) for run_cycles");
+    run_until(now_ + k * period_);
+  }
+  /// Processes exactly one popped queue entry (stale or not). Returns false if empty.
+  bool step() {
+    if (queue_.empty()) return false;
+    const Event e = queue_.pop();
+    process(e);
+    return true;
+  }
+  /// Processes collisions until `n` more collisions have happened.
+  void run_collisions(std::uint64_t n) {
+    const std::uint64_t target = counters_.collisions() + n;
+    while (counters_.collisions() < target && step()) {
+    }
+  }
+
+  /// Advances every particle to the current time, resets local times, rebuilds the cell
+  /// list and the event queue (sequence numbers restart at 0). Deterministic: a simulator
+  /// restored from state() right after this call continues bit-identically.
+  void synchronize() {
+    for (auto& p : ps_) {
+      advance(p, now_, g_);
+      for (int a = 0; a < Dim; ++a) {
+        if (a == Dim - 1 && !periodic_vertical) break;
+        const double L = cells_.length(a);
+        if (p.r[a] < 0.0) p.r[a] += L;
+        if (p.r[a] >= L) p.r[a] -= L;
+      }
+    }
+    cells_.clear();
+    for (int i = 0; i < static_cast<int>(ps_.size()); ++i) cells_.insert_at(i, ps_[i].r);
+    std::fill(cnt_.begin(), cnt_.end(), 0u);
+    queue_.clear();
+    seq_ = 0;
+    double sum_tau = 0.0;
+    std::size_t finite = 0;
+    for (int i = 0; i < static_cast<int>(ps_.size()); ++i) {
+      const double t = predict(i);
+      if (t < never) {
+        sum_tau += t - now_;
+        ++finite;
+      }
+    }
+    push_sample();
+    push_cycle();
+    if (finite > 0) queue_.tune(now_, sum_tau / static_cast<double>(finite * finite) + 1e-300);
+    ++counters_.syncs;
+  }
+
+  void add_observer(Observer f) { observers_.push_back(std::move(f)); }
+
+  // ----------------------------------------------------------------- accessors
+  double time() const noexcept { return now_; }
+  const Counters& counters() const noexcept { return counters_; }
+  const Diagnostics& diagnostics() const noexcept { return diag_; }
+  const std::vector<CycleBudget>& budget() const noexcept { return budget_; }
+  const params_type& params() const noexcept { return p_; }
+  const Plate& plate() const noexcept { return plate_; }
+  double gravity() const noexcept { return g_; }
+  double period() const noexcept { return period_; }
+  double initial_energy() const noexcept { return initial_energy_; }
+  /// The restitution law in use; may be changed between runs (e.g. equilibrate elastically).
+  Restitution& restitution() noexcept { return law_; }
+  const CellList<Dim>& cells() const noexcept { return cells_; }
+  const Queue& queue() const noexcept { return queue_; }
+  std::size_t size() const noexcept { return ps_.size(); }
+  /// Lazily updated particle states (each at its own local time).
+  std::span<const ParticleState<Dim>> particles() const noexcept { return ps_; }
+  /// Copies of all particle states advanced to the current time.
+  std::vector<ParticleState<Dim>> particles_now() const {
+    std::vector<ParticleState<Dim>> out(ps_);
+    for (auto& p : out) advance(p, now_, g_);
+    return out;
+  }
+  /// The full state (positions at their local times; call synchronize() first for a
+  /// checkpoint, ideally at a cycle boundary).
+  state_type state() const {
+    state_type s;
+    s.time = now_;
+    s.particles = ps_;
+    s.counters = counters_;
+    s.diagnostics = diag_;
+    s.next_sample = next_sample_;
+    s.next_cycle = next_cycle_;
+    s.initial_energy = initial_energy_;
+    s.budget = budget_;
+    return s;
+  }
+
+  /// Kinetic + potential energy Σ(½v² + g z) at the current time.
+  double energy() const {
+    double e = 0.0;
+    for (const auto& q : ps_) {
+      const auto p = advanced(q, now_, g_);
+      e += 0.5 * p.v.squaredNorm() + (periodic_vertical ? 0.0 : g_ * p.r[Dim - 1]);
+    }
+    return e;
+  }
+  /// Total momentum at the current time.
+  Vec<Dim> momentum() const {
+    Vec<Dim> m = Vec<Dim>::Zero();
+    for (const auto& q : ps_) m += flight_velocity<Dim>(q.v, now_ - q.t, g_);
+    return m;
+  }
+  /// Granular temperature of the whole system, Σ|v − V_cm|²/(d N).
+  double temperature() const {
+    const Vec<Dim> vc = momentum() / static_cast<double>(ps_.size());
+    double s = 0.0;
+    for (const auto& q : ps_) s += (flight_velocity<Dim>(q.v, now_ - q.t, g_) - vc).squaredNorm();
+    return s / (Dim * static_cast<double>(ps_.size()));
+  }
+  /// Bytes of particle, cell and queue storage.
+  std::size_t memory_bytes() const {
+    std::size_t q = 0;
+    if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
+    return ps_.capacity() * sizeof(ParticleState<Dim>) + cnt_.capacity() * 4 +
+           cells_.memory_bytes() + q;
+  }
+
+ private:
+  void mix(std::uint64_t x) noexcept {
+    counters_.hash = (counters_.hash ^ x) * 1099511628211ull;
+  }
+  void record(const Event& e) noexcept {
+    mix(std::bit_cast<std::uint64_t>(e.t));
+    mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(e.i)) << 32) |
+        static_cast<std::uint32_t>(e.j));
+    mix(static_cast<std::uint64_t>(e.kind));
+  }
+  void note_collision_time(double t) noexcept {
+    if (t == last_collision_t_) ++counters_.same_time;
+    last_collision_t_ = t;
+  }
+
+  void push(double t, std::int32_t i, std::int32_t j, std::uint32_t ci, std::uint32_t cj,
+            EventKind k) {
+    queue_.push(Event{t, seq_++, i, j, ci, cj, k});
+  }
+  void push_sample() {
+    if (!(p_.sample_interval > 0.0)) return;
+    if (p_.sample_count >= 0 && next_sample_ >= p_.sample_count) return;
+    double t = p_.sample_start + static_cast<double>(next_sample_) * p_.sample_interval;
+    while (t < now_) {  // skip samples in the past (e.g. sample_start < 0)
+      ++next_sample_;
+      t = p_.sample_start + static_cast<double>(next_sample_) * p_.sample_interval;
+    }
+    push(t, -1, static_cast<std::int32_t>(next_sample_), 0, 0, EventKind::sample);
+  }
+  void push_cycle() {
+    if (!(period_ > 0.0)) return;
+    push(static_cast<double>(next_cycle_) * period_, -1, static_cast<std::int32_t>(next_cycle_),
+         0, 0, EventKind::cycle);
+  }
+
+  /// Predicts particle i's earliest event (i must be at time now_) and pushes it.
+  /// Returns its absolute time (or +inf).
+  double predict(int i) {
+    const ParticleState<Dim>& p = ps_[i];
+    double best = never;
+    EventKind kind = EventKind::cell;
+    std::int32_t partner = -1;
+    const auto& c = cells_.coord(i);
+    for (int a = 0; a < Dim; ++a) {
+      const double lo = c[a] * cells_.width(a);
+      const double hi = lo + cells_.width(a);
+      bool up = false;
+      const double ga = (a == Dim - 1) ? g_ : 0.0;
+      const double tau = cell_exit_time(p.r[a], p.v[a], ga, lo, hi, up);
+      if (a == Dim - 1 && !periodic_vertical) {
+        if (up && c[a] == cells_.cells(a) - 1) continue;
+        if (!up && c[a] == 0) continue;
+      }
+      if (tau < best) {
+        best = tau;
+        partner = 2 * a + (up ? 1 : 0);
+      }
+    }
+    if constexpr (!periodic_vertical) {
+      const double tau = ceiling_time(p.r[Dim - 1], p.v[Dim - 1], g_, p_.layer.height, radius);
+      if (tau < best) {
+        best = tau;
+        kind = EventKind::ceiling;
+        partner = -1;
+      }
+    }
+    const double now = now_, g = g_;
+    cells_.for_neighbours(c, [&](int j, const Vec<Dim>& shift) {
+      if (j == i) return;
+      const ParticleState<Dim>& q = ps_[j];
+      const double dt = now - q.t;
+      Vec<Dim> dr = p.r - q.r - shift - q.v * dt;
+      dr[Dim - 1] += 0.5 * g * dt * dt;
+      Vec<Dim> dv = p.v - q.v;
+      dv[Dim - 1] += g * dt;
+      const double tau = pair_time<Dim>(dr, dv, 1.0);
+      if (tau < best) {
+        best = tau;
+        kind = EventKind::pair;
+        partner = j;
+      }
+    });
+    if constexpr (!periodic_vertical) {
+      const PlateHit h = plate_time(p.r[Dim - 1], p.v[Dim - 1], now_, plate_, g_, radius, best);
+      if (h.tau <= best && h.tau < never) {
+        best = h.tau;
+        kind = EventKind::plate;
+        partner = -1;
+      }
+    }
+    if (!(best < never)) return never;
+    const double t = now_ + best;
+    const std::uint32_t cj = (kind == EventKind::pair) ? cnt_[partner] : 0u;
+    push(t, i, partner, cnt_[i], cj, kind);
+    return t;
+  }
+
+  void process(const Event& e) {
+    if (e.t > now_) now_ = e.t;
+    switch (e.kind) {
+      case EventKind::pair: {
+        const int i = e.i, j = e.j;
+        if (cnt_[i] != e.ci) {
+          ++counters_.stale;
+          return;
+        }
+        if (cnt_[j] != e.cj) {  // partner changed: i's prediction must be redone
+          ++counters_.stale;
+          advance(ps_[i], now_, g_);
+          predict(i);
+          return;
+        }
+        auto& a = ps_[i];
+        auto& b = ps_[j];
+        advance(a, now_, g_);
+        advance(b, now_, g_);
+        Vec<Dim> dr = a.r - b.r;
+        for (int ax = 0; ax < Dim; ++ax) {
+          if (ax == Dim - 1 && !periodic_vertical) break;
+          const double L = cells_.length(ax);
+          dr[ax] -= L * std::round(dr[ax] / L);
+        }
+        const double dist = dr.norm();
+        const Vec<Dim> k = dr / dist;
+        const PairOutcome o = collide_pair<Dim>(a.v, b.v, k, law_);
+        record(e);
+        if (o.collided) {
+          ++counters_.pair;
+          note_collision_time(now_);
+          diag_.dissipated_pair += o.dissipated;
+          diag_.virial += dist * o.impulse;
+        } else {
+          ++counters_.not_approaching;
+        }
+        ++cnt_[i];
+        ++cnt_[j];
+        predict(i);
+        predict(j);
+        return;
+      }
+      case EventKind::plate:
+      case EventKind::ceiling: {
+        const int i = e.i;
+        if (cnt_[i] != e.ci) {
+          ++counters_.stale;
+          return;
+        }
+        auto& a = ps_[i];
+        advance(a, now_, g_);
+        const bool is_plate = e.kind == EventKind::plate;
+        const double w = is_plate ? plate_.velocity(now_) : 0.0;
+        const WallOutcome o = collide_wall(a.v[Dim - 1], w, is_plate ? 1.0 : -1.0, law_);
+        record(e);
+        if (o.collided) {
+          note_collision_time(now_);
+          diag_.dissipated_wall += o.dissipated;
+          if (is_plate) {
+            ++counters_.plate;
+            diag_.plate_impulse += o.impulse;
+            diag_.plate_work += o.work;
+          } else {
+            ++counters_.ceiling;
+            diag_.ceiling_impulse -= o.impulse;
+          }
+        } else {
+          ++counters_.not_approaching;
+        }
+        ++cnt_[i];
+        predict(i);
+        return;
+      }
+      case EventKind::cell: {
+        const int i = e.i;
+        if (cnt_[i] != e.ci) {
+          ++counters_.stale;
+          return;
+        }
+        auto& a = ps_[i];
+        advance(a, now_, g_);
+        const int ax = e.j >> 1;
+        const int dir = (e.j & 1) ? 1 : -1;
+        a.r[ax] += cells_.move(i, ax, dir);
+        ++counters_.cell;
+        record(e);
+        predict(i);
+        return;
+      }
+      case EventKind::sample: {
+        ++counters_.sample;
+        record(e);
+        for (auto& p : ps_) advance(p, now_, g_);
+        const Snapshot<Dim> snap{now_, next_sample_, std::span<const ParticleState<Dim>>(ps_)};
+        for (auto& f : observers_) f(snap);
+        ++next_sample_;
+        push_sample();
+        return;
+      }
+      case EventKind::cycle: {
+        ++counters_.cycle;
+        record(e);
+        budget_.push_back(CycleBudget{next_cycle_, now_, energy(), diag_.plate_work,
+                                      diag_.dissipated_pair + diag_.dissipated_wall});
+        const bool sync = p_.sync_every_cycles > 0 && next_cycle_ % p_.sync_every_cycles == 0;
+        ++next_cycle_;
+        if (sync) synchronize();
+        else push_cycle();
+        return;
+      }
+    }
+  }
+
+  params_type p_;
+  Restitution law_{};
+  Plate plate_{};
+  double g_ = 1.0;
+  double period_ = 0.0;
+  double now_ = 0.0;
+  double last_collision_t_ = -1.0;
+  double initial_energy_ = 0.0;
+  std::vector<ParticleState<Dim>> ps_;
+  std::vector<std::uint32_t> cnt_;
+  CellList<Dim> cells_;
+  Queue queue_{};
+  std::uint64_t seq_ = 0;
+  Counters counters_{};
+  Diagnostics diag_{};
+  std::int64_t next_sample_ = 0;
+  std::int64_t next_cycle_ = 1;
+  std::vector<CycleBudget> budget_;
+  std::vector<Observer> observers_;
+};
+
+}  // namespace shaken::md

@@ -1,0 +1,212 @@
+// Simulator: exact single-particle event sequences (physics.md §6.4), queue equivalence,
+// checkpoint/resume, sampling, parameter validation.
+#include <cmath>
+#include <vector>
+
+#include <shaken/core/shaking.hpp>
+#include <shaken/md/check.hpp>
+#include <shaken/md/queue/binary_heap.hpp>
+#include <shaken/md/simulator.hpp>
+
+#include "test_util.hpp"
+
+using namespace shaken;
+using namespace shaken::md;
+
+namespace {
+template <int D>
+Layer<D> box_layer(double L, double H, std::int64_t N) {
+  std::array<double, D - 1> b{};
+  b.fill(L);
+  return Layer<D>::with_particles(b, H, N);
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("bouncing ball on a static plate: apex sequence e^2 and event times to 1e-10",
+                   D, SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  using Sim = EventDriven<d, restitution::Constant>;
+  typename Sim::params_type p;
+  p.layer = box_layer<d>(5.0, 200.0, 1);
+  p.restitution = {0.8};
+  State<d> s;
+  s.particles.resize(1);
+  const double h0 = 50.0;  // height of the centre above contact
+  s.particles[0].r = Vec<d>::Constant(2.3);
+  s.particles[0].r[d - 1] = 0.5 + h0;
+  Sim sim(p, s);
+  const double e = 0.8;
+  double t_expected = std::sqrt(2.0 * h0), v = std::sqrt(2.0 * h0);
+  double max_err = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const auto before = sim.counters().plate;
+    while (sim.counters().plate == before) REQUIRE(sim.step());
+    max_err = std::max(max_err, std::abs(sim.time() - t_expected));
+    const auto& q = sim.particles()[0];
+    CHECK(q.v[d - 1] == doctest::Approx(e * v).epsilon(1e-10));
+    // Apex height of the next flight: (e v)^2 / 2 = e^2 times the previous apex.
+    const double apex = 0.5 * q.v[d - 1] * q.v[d - 1];
+    CHECK(apex == doctest::Approx(e * e * 0.5 * v * v).epsilon(1e-10));
+    v *= e;
+    t_expected += 2.0 * v;  // time between bounces shrinks by e
+  }
+  CHECK(max_err < 1e-10);
+  CHECK(sim.counters().stale == 0);
+}
+
+TEST_CASE("single elastic particle on an oscillating plate: impact rule, never below the plate") {
+  using Sim = EventDriven<3, restitution::Elastic>;
+  Sim::params_type p;
+  p.layer = box_layer<3>(5.0, 400.0, 1);
+  const auto sh = Shaking::from_S_Gamma(8.0, 56.5, 4.3);
+  p.plate = sh.plate();
+  State<3> s;
+  s.particles.resize(1);
+  s.particles[0].r = Vec<3>(1.1, 2.2, 3.0);
+  s.particles[0].v = Vec<3>(0.0, 0.0, -1.0);
+  Sim sim(p, s);
+  double t_prev = 0.0, v_prev = -1.0, z_prev = 3.0;
+  int impacts = 0, bad = 0;
+  while (impacts < 400) {  // (elastic Fermi acceleration makes later flights very fast)
+    const auto before = sim.counters().plate, ceil = sim.counters().ceiling;
+    REQUIRE(sim.step());
+    if (sim.counters().ceiling != ceil) {  // the flight model below ignores the ceiling
+      const auto& q = sim.particles()[0];
+      t_prev = sim.time();
+      v_prev = q.v[2];
+      z_prev = q.r[2];
+      continue;
+    }
+    if (sim.counters().plate == before) continue;
+    ++impacts;
+    const double t = sim.time();
+    const auto& q = sim.particles()[0];
+    const double dt = t - t_prev;
+    const double v_in = v_prev - dt;
+    const double z_in = z_prev + v_prev * dt - 0.5 * dt * dt;
+    const double w = p.plate.velocity(t);
+    // Elastic impact rule v' = 2w - v, energy in the plate frame conserved.
+    if (std::abs(q.v[2] - (2.0 * w - v_in)) > 1e-9 * (1.0 + std::abs(v_in))) ++bad;
+    // Contact: h = z - 1/2 - z_p = 0 within 1e-10, and no penetration during the flight.
+    if (std::abs(z_in - 0.5 - p.plate.position(t)) > 1e-10) ++bad;
+    for (int k = 1; k < 64; ++k) {
+      const double tau = dt * k / 64.0;
+      if (z_prev + v_prev * tau - 0.5 * tau * tau - 0.5 - p.plate.position(t_prev + tau) < -1e-10)
+        ++bad;
+    }
+    t_prev = t;
+    v_prev = q.v[2];
+    z_prev = q.r[2];
+  }
+  CHECK(bad == 0);
+}
+
+TEST_CASE_TEMPLATE("identical event sequence with the binary heap and the calendar queue", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  Params<d> p;
+  p.layer = Layer<d>::from_poured_depth([] {
+    std::array<double, d - 1> b{};
+    b.fill(16.0);
+    return b;
+  }(), 120.0, d == 1 ? 40.0 : 4.3);
+  p.plate = Shaking::from_S_Gamma(8.0, 20.0, 4.3).plate();
+  p.seed = 3;
+  p.sample_interval = 0.05;
+  EventDriven<d, restitution::VelocityDependent, queue::Calendar> a(p);
+  EventDriven<d, restitution::VelocityDependent, queue::BinaryHeap> b(p);
+  a.run_cycles(15);
+  b.run_cycles(15);
+  CHECK(a.counters().collisions() > 1000);
+  CHECK(a.counters().hash == b.counters().hash);
+  CHECK(a.counters().events() == b.counters().events());
+  CHECK(a.counters().stale == b.counters().stale);
+  bool same = true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    same = same && a.particles()[i].r == b.particles()[i].r && a.particles()[i].v == b.particles()[i].v;
+  CHECK(same);
+  CHECK(check_configuration(a).ok(1e-9));
+  CHECK(a.counters().same_time == 0);
+}
+
+TEST_CASE("synchronize at a fixed cadence; restore from state continues bit-identically") {
+  Params<3> p;
+  p.layer = Layer<3>::from_poured_depth({8.0, 8.0}, 100.0, 4.3);
+  p.plate = Shaking::from_S_Gamma(8.0, 28.3, 4.3).plate();
+  p.sync_every_cycles = 2;
+  p.sample_interval = p.plate.omega > 0 ? (2 * std::numbers::pi / p.plate.omega) / 8 : 0;
+  EventDriven<3> a(p);
+  a.run_cycles(6);
+  EventDriven<3> b(p);
+  b.run_cycles(4);
+  const auto st = b.state();
+  EventDriven<3> c(p, st);
+  c.run_cycles(2);
+  CHECK(c.counters().hash == a.counters().hash);
+  CHECK(c.time() == a.time());
+  bool same = true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    same = same && a.particles()[i].r == c.particles()[i].r && a.particles()[i].v == c.particles()[i].v;
+  CHECK(same);
+  CHECK(a.budget().size() == 6);
+  CHECK(c.budget().size() == 6);
+  CHECK(a.counters().syncs >= 4);
+}
+
+TEST_CASE("sampling events: every particle advanced to t_j, 8 per cycle") {
+  Params<2> p;
+  p.layer = Layer<2>::from_poured_depth({10.0}, 60.0, 4.3);
+  const auto sh = Shaking::from_S_Gamma(8.0, 28.3, 4.3);
+  p.plate = sh.plate();
+  p.sample_start = 2.0 * sh.period();
+  p.sample_interval = sh.period() / 8.0;
+  p.sample_count = 20;
+  EventDriven<2> sim(p);
+  std::vector<double> times;
+  bool all_at_t = true;
+  sim.add_observer([&](const Snapshot<2>& s) {
+    times.push_back(s.time);
+    for (const auto& q : s.particles) all_at_t = all_at_t && q.t == s.time;
+    CHECK(check_configuration<2>(s.particles, s.time, p.layer, p.plate, 1.0, false).ok());
+  });
+  sim.run_cycles(6);
+  REQUIRE(times.size() == 20);
+  for (int j = 0; j < 20; ++j) CHECK(times[j] == doctest::Approx(p.sample_start + j * p.sample_interval));
+  CHECK(all_at_t);
+  CHECK(sim.counters().sample == 20);
+}
+
+TEST_CASE("invalid parameters raise InvalidParameter") {
+  Params<3> p;
+  p.layer = Layer<3>::from_poured_depth({8.0, 8.0}, 100.0, 4.3);
+  auto bad = p;
+  bad.gravity = -1.0;
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  bad = p;
+  bad.restitution.e = 1.2;
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  bad = p;
+  bad.layer.height = 2.0;
+  bad.plate = Plate{1.0, 1.0};
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  bad = p;
+  bad.layer.box = {2.0, 8.0};
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  bad = p;
+  bad.layer.N = 1000000;
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  bad = p;
+  bad.sample_interval = -1.0;
+  CHECK_THROWS_AS(EventDriven<3>{bad}, InvalidParameter);
+  // Periodic box needs zero gravity.
+  Params<3, restitution::Elastic> q;
+  q.layer = Layer<3>::with_particles({10.0, 10.0}, 10.0, 100);
+  CHECK_THROWS_AS((EventDriven<3, restitution::Elastic, queue::Calendar, walls::Periodic>{q}),
+                  InvalidParameter);
+  q.gravity = 0.0;
+  CHECK_NOTHROW((EventDriven<3, restitution::Elastic, queue::Calendar, walls::Periodic>{q}));
+  // Restoring with the wrong particle count.
+  State<3> s;
+  s.particles.resize(5);
+  CHECK_THROWS_AS((EventDriven<3>{p, s}), InvalidParameter);
+}
