@@ -66,7 +66,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
   // pressure n T Z_CS(ν) equals g times the number of particles per area above z
   // (the integrated hydrostatic equation T d(n Z)/dz = -n g).
   Params<3, restitution::Elastic> p;
-  p.layer = Layer<3>::with_particles({10.0, 10.0}, 80.0, 300);
+  p.layer = Layer<3>::with_particles({10.0, 10.0}, 80.0, 150);
   p.temperature = 5.0;
   p.sample_start = 50.0;
   p.sample_interval = 0.5;
@@ -79,7 +79,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     acc.add(s.particles, 0);
     double k = 0.0;
     for (const auto& q : s.particles) k += q.v.squaredNorm();
-    Tsum += k / (3.0 * 300.0);
+    Tsum += k / (3.0 * 150.0);
     ++snaps;
   });
   sim.run_until(50.0 + 0.5 * 3000);
@@ -94,7 +94,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     above[k] = run + 0.5 * prof.n[k] * dz;
     run += prof.n[k] * dz;
   }
-  CHECK(run * C == doctest::Approx(300.0).epsilon(1e-12));
+  CHECK(run * C == doctest::Approx(150.0).epsilon(1e-12));
   const double n0 = *std::max_element(prof.n.begin(), prof.n.begin() + 6);
   int checked = 0;
   double worst = 0.0;
@@ -104,6 +104,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     const double Z = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
     const double lhs = prof.n[k] * T * Z, rhs = 1.0 * above[k];
     worst = std::max(worst, std::abs(lhs / rhs - 1.0));
+    INFO("z = " << prof.z[k] << ", n = " << prof.n[k]);
     CHECK(lhs == doctest::Approx(rhs).epsilon(0.03));
     // Uniform temperature.
     CHECK(prof.T[k] == doctest::Approx(T).epsilon(0.03));

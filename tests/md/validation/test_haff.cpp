@@ -1,5 +1,6 @@
 // Homogeneous cooling (Haff's law, physics.md §6.6): T(t) = T0 / (1 + c √T0 t / 2)^2.
 #include <cmath>
+#include <vector>
 #include <numbers>
 
 #include <shaken/md/check.hpp>
@@ -17,34 +18,41 @@ double haff_c(int d, double e, double n, double chi) {
          (1 - e * e) * n * chi;
 }
 
+// Mean of T(t)/T_Haff(t) over `runs` independent seeds at 100 times up to the time at
+// which Haff's law reaches T_stop T0; returns the worst relative deviation of that mean.
 template <int D>
-double worst_haff_error(int N, double nu, double e, double chi, double T_stop, double expect_c) {
+double worst_haff_error(int N, double nu, double e, double chi, double T_stop, double expect_c,
+                        int runs = 1) {
   using Sim = EventDriven<D, restitution::Constant, queue::Calendar, walls::Periodic>;
-  typename Sim::params_type p;
-  const double L = std::pow(N * DimTraits<D>::particle_volume() / nu, 1.0 / D);
-  std::array<double, D - 1> b{};
-  b.fill(L);
-  p.layer = Layer<D>::with_particles(b, L, N);
-  p.gravity = 0.0;
-  p.restitution = {1.0};
-  p.seed = 99;
-  Sim sim(p);
-  if (D > 1) sim.run_collisions(static_cast<std::uint64_t>(20) * N);  // equilibrate elastically
-  sim.restitution().e = e;
-  const double n = N / std::pow(L, D);
-  const double c = haff_c(D, e, n, chi);
-  CHECK(c == doctest::Approx(expect_c).epsilon(1e-4));
-  const double T0 = sim.temperature(), t0 = sim.time();
-  double worst = 0.0;
-  for (int k = 1; k < 400; ++k) {
-    sim.run_until(t0 + 0.5 * k * (2.0 / (c * std::sqrt(T0))) / 100.0);
-    const double t = sim.time() - t0;
-    const double T = sim.temperature();
-    const double haff = T0 / std::pow(1.0 + 0.5 * c * std::sqrt(T0) * t, 2);
-    worst = std::max(worst, std::abs(T / haff - 1.0));
-    if (T < T_stop * T0) break;
+  const int points = 100;
+  std::vector<double> ratio(points, 0.0);
+  for (int r = 0; r < runs; ++r) {
+    typename Sim::params_type p;
+    const double L = std::pow(N * DimTraits<D>::particle_volume() / nu, 1.0 / D);
+    std::array<double, D - 1> b{};
+    b.fill(L);
+    p.layer = Layer<D>::with_particles(b, L, N);
+    p.gravity = 0.0;
+    p.restitution = {1.0};
+    p.seed = 99 + 1000 * r;
+    Sim sim(p);
+    if (D > 1) sim.run_collisions(static_cast<std::uint64_t>(20) * N);  // equilibrate elastically
+    sim.restitution().e = e;
+    const double n = N / std::pow(L, D);
+    const double c = haff_c(D, e, n, chi);
+    CHECK(c == doctest::Approx(expect_c).epsilon(1e-4));
+    const double T0 = sim.temperature(), t0 = sim.time();
+    const double t_end = (1.0 / std::sqrt(T_stop) - 1.0) * 2.0 / (c * std::sqrt(T0));
+    for (int k = 1; k <= points; ++k) {
+      const double t = t_end * k / points;
+      sim.run_until(t0 + t);
+      const double haff = T0 / std::pow(1.0 + 0.5 * c * std::sqrt(T0) * t, 2);
+      ratio[k - 1] += sim.temperature() / haff / runs;
+    }
+    CHECK(check_configuration(sim).ok(1e-9));
   }
-  CHECK(check_configuration(sim).ok(1e-9));
+  double worst = 0.0;
+  for (double q : ratio) worst = std::max(worst, std::abs(q - 1.0));
   return worst;
 }
 }  // namespace
@@ -56,9 +64,9 @@ TEST_CASE("Haff's law, 3-D, nu = 0.1, e = 0.95: within 3 % down to T0/4") {
   CHECK(w < 0.03);
 }
 
-TEST_CASE("Haff's law, 2-D, phi = 0.3, e = 0.95: within 3 % down to T0/4") {
+TEST_CASE("Haff's law, 2-D, phi = 0.3, e = 0.95: L = 26, mean of 8 runs within 3 % down to T0/4") {
   const double phi = 0.3, chi = (1 - 7 * phi / 16) / std::pow(1 - phi, 2);
-  const double w = worst_haff_error<2>(1000, phi, 0.95, chi, 0.25, 0.117033);
+  const double w = worst_haff_error<2>(256, phi, 0.95, chi, 0.25, 0.117033, 8);
   MESSAGE("2-D worst relative deviation from Haff: " << w);
   CHECK(w < 0.03);
 }

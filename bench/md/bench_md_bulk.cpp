@@ -1,0 +1,40 @@
+// Benchmark 2: bulk elastic hard spheres in a periodic cube (no gravity), N ≈ 1e4 and 1e5,
+// packing fraction 0.3 and 0.5. Args: N, 1000 * packing fraction.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include <shaken/md/queue/binary_heap.hpp>
+#include <shaken/md/simulator.hpp>
+
+namespace md = shaken::md;
+
+template <class Queue>
+static void BM_bulk(benchmark::State& state) {
+  using Sim = md::EventDriven<3, md::restitution::Elastic, Queue, md::walls::Periodic>;
+  const auto N = state.range(0);
+  const double nu = static_cast<double>(state.range(1)) / 1000.0;
+  const double L = std::cbrt(static_cast<double>(N) * shaken::DimTraits<3>::particle_volume() / nu);
+  typename Sim::params_type p;
+  p.layer = shaken::Layer<3>::with_particles({L, L}, L, N);
+  p.gravity = 0.0;
+  Sim sim(p);
+  sim.run_collisions(static_cast<std::uint64_t>(10 * N));  // melt the lattice
+  const auto c0 = sim.counters();
+  for (auto _ : state) sim.run_collisions(static_cast<std::uint64_t>(N));
+  const auto& c = sim.counters();
+  state.counters["collisions/s"] =
+      benchmark::Counter(static_cast<double>(c.collisions() - c0.collisions()), benchmark::Counter::kIsRate);
+  state.counters["events/s"] =
+      benchmark::Counter(static_cast<double>(c.events() - c0.events()), benchmark::Counter::kIsRate);
+  state.counters["stale/event"] = static_cast<double>(c.stale - c0.stale) /
+                                  static_cast<double>(c.events() - c0.events());
+  state.counters["bytes/particle"] = static_cast<double>(sim.memory_bytes()) / static_cast<double>(N);
+}
+BENCHMARK(BM_bulk<md::queue::Calendar>)
+    ->Args({10000, 300})->Args({10000, 500})->Args({100000, 300})->Args({100000, 500})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_bulk<md::queue::BinaryHeap>)
+    ->Args({10000, 300})->Args({100000, 300})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+BENCHMARK_MAIN();

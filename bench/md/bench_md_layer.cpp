@@ -1,0 +1,38 @@
+// Benchmark 1: the reference layer of the study. N = 2311 spheres, 22 x 22 x 320, S = 8,
+// Gamma = 56.5 (f* = 6.6), velocity-dependent e = 0.9, measured after settling.
+// Arg: synchronize() every k cycles (0 = never; the `shake` command line uses 1).
+#include <benchmark/benchmark.h>
+
+#include <shaken/core/shaking.hpp>
+#include <shaken/md/queue/binary_heap.hpp>
+#include <shaken/md/simulator.hpp>
+
+namespace md = shaken::md;
+
+template <class Queue>
+static void BM_reference_layer(benchmark::State& state) {
+  const auto sh = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
+  md::Params<3> p;
+  p.layer = shaken::Layer<3>::from_poured_depth({22.0, 22.0}, 320.0, 4.30);
+  p.plate = sh.plate();
+  p.restitution = {0.9, 1.0};
+  p.sync_every_cycles = static_cast<int>(state.range(0));
+  md::EventDriven<3, md::restitution::VelocityDependent, Queue> sim(p);
+  sim.run_cycles(150);  // settle (the study's transient)
+  const auto c0 = sim.counters();
+  for (auto _ : state) sim.run_cycles(5);
+  const auto& c = sim.counters();
+  state.counters["collisions/s"] =
+      benchmark::Counter(static_cast<double>(c.collisions() - c0.collisions()), benchmark::Counter::kIsRate);
+  state.counters["events/s"] =
+      benchmark::Counter(static_cast<double>(c.events() - c0.events()), benchmark::Counter::kIsRate);
+  state.counters["stale/event"] = static_cast<double>(c.stale - c0.stale) /
+                                  static_cast<double>(c.events() - c0.events());
+  state.counters["coll/cycle"] =
+      static_cast<double>(c.collisions() - c0.collisions()) / (5.0 * state.iterations());
+  state.counters["bytes/particle"] = static_cast<double>(sim.memory_bytes()) / p.layer.N;
+}
+BENCHMARK(BM_reference_layer<md::queue::Calendar>)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_reference_layer<md::queue::BinaryHeap>)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+BENCHMARK_MAIN();
