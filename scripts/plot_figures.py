@@ -107,7 +107,7 @@ def fig2(root, out):
                 zp = A * (1.0 - math.cos(2.0 * math.pi * p / phases))
                 ax.axhline(zp, color="k", lw=2.0)
             ax.set_ylim(0, 40 if S == 8 else 60)
-            ax.set_xlim(0, 1.0)
+            ax.set_xlim(left=0)
             ax.grid(alpha=0.3)
             ax.set_title("(%s) S=%g Γ=%g, f t = %g" % (letters[4 * col + row], S, G, p / phases), fontsize=9)
             if col == 0:

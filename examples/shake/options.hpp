@@ -1,6 +1,8 @@
 #pragma once
 // Options of the `shake` subcommands, with the reference study's values as defaults.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +22,7 @@ struct PointOptions {
   double H = 4.30;       ///< poured depth; also the length in f* = f sqrt(H/g)
   double e = 0.9;        ///< normal restitution coefficient
   Protocol protocol;
+  bool quick = false;    ///< replace the protocol by quick_protocol(f) (see below)
   std::string out;       ///< output folder ("" = derived from the parameters)
   std::uint64_t seed = 1;
   std::string resume;    ///< folder of a killed run to continue
@@ -74,7 +77,7 @@ inline std::optional<double> opt(const nlohmann::json& j) {
 inline void to_json(nlohmann::json& j, const PointOptions& o) {
   j = {{"S", detail::opt(o.S)}, {"Gamma", detail::opt(o.Gamma)}, {"fstar", detail::opt(o.fstar)},
        {"H", o.H}, {"e", o.e}, {"transient", o.protocol.transient}, {"cycles", o.protocol.sampled},
-       {"phases", o.protocol.phases}, {"seed", o.seed}};
+       {"phases", o.protocol.phases}, {"quick", o.quick}, {"seed", o.seed}};
 }
 inline void from_json(const nlohmann::json& j, PointOptions& o) {
   o.S = detail::opt(j.at("S"));
@@ -85,6 +88,7 @@ inline void from_json(const nlohmann::json& j, PointOptions& o) {
   j.at("transient").get_to(o.protocol.transient);
   j.at("cycles").get_to(o.protocol.sampled);
   j.at("phases").get_to(o.protocol.phases);
+  j.at("quick").get_to(o.quick);
   j.at("seed").get_to(o.seed);
 }
 inline void to_json(nlohmann::json& j, const MdOptions& o) {
@@ -124,7 +128,18 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("lab_dz").get_to(o.lab_dz);
 }
 
-/// Protocol lengths: the paper's (150 + 100 cycles) or the quick one.
-inline Protocol quick_protocol() { return Protocol{30, 20, 8}; }
+/// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to
+/// at least 60 time units (capped at the paper's 150 cycles). The floor matters at high Γ
+/// and S = 50, where the first impacts can throw material to the ceiling 320σ up, and free
+/// fall from there takes 25 time units.
+inline Protocol quick_protocol(double frequency) {
+  const int transient = static_cast<int>(std::clamp(std::ceil(60.0 * frequency), 30.0, 150.0));
+  return Protocol{transient, 20, 8};
+}
+
+/// The protocol a point runs with: the given one, or the quick one for its frequency.
+inline Protocol protocol_of(const PointOptions& o) {
+  return o.quick ? quick_protocol(o.shaking().frequency) : o.protocol;
+}
 
 }  // namespace shake

@@ -43,12 +43,19 @@ inline std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
   return dir / "checkpoint.bin";
 }
 
-/// Reads DIR/run.json (the options a run started with); IoError if absent or malformed.
-inline nlohmann::json read_run_options(const std::filesystem::path& dir) {
+/// Reads DIR/run.json (the options a run of `method` started with); IoError if absent,
+/// malformed or written by the other method.
+template <class Options>
+Options read_run_options(const std::filesystem::path& dir, const std::string& method) {
   const auto path = dir / "run.json";
   const std::string text = shaken::io::read_file(path);
   try {
-    return nlohmann::json::parse(text);
+    const auto j = nlohmann::json::parse(text);
+    const std::string m = j.value("method", "?");
+    if (m != method)
+      throw shaken::io::IoError("shaken: " + dir.string() + " holds a '" + m + "' run; resume it with `shake " + m +
+                                " --resume " + dir.string() + "`");
+    return j.get<Options>();
   } catch (const nlohmann::json::exception& e) {
     throw shaken::io::IoError("shaken: malformed " + path.string() + ": " + e.what());
   }

@@ -9,11 +9,13 @@ namespace shake {
 nlohmann::json run_hydro(const HydroOptions& given, bool show_progress) {
   HydroOptions o = given;
   if (!given.resume.empty()) {  // the options the killed run started with
-    o = read_run_options(given.resume).get<HydroOptions>();
+    o = read_run_options<HydroOptions>(given.resume, "hydro");
     o.resume = o.out = given.resume;
     o.checkpoint_seconds = given.checkpoint_seconds;
   }
   o.shaking();
+  o.protocol = protocol_of(o);
+  o.quick = false;  // resolved: run.json records the protocol actually run
   o.protocol.validate();
   shaken::require_range("e", o.e, 0.0, 1.0, shaken::Bounds::open_closed);
   shaken::require_range("grid-dim", o.grid_dim, 1, 3, shaken::Bounds::closed);

@@ -10,11 +10,12 @@
 #include <shaken/core/error.hpp>
 #include <shaken/io/atomic_file.hpp>
 
+#include "resume.hpp"
 #include "runs.hpp"
 
 namespace {
 
-void add_point_options(CLI::App* app, shake::PointOptions& o, bool& quick) {
+void add_point_options(CLI::App* app, shake::PointOptions& o) {
   app->add_option("--S", o.S, "shaking strength S = Gamma A / sigma");
   app->add_option("--Gamma", o.Gamma, "peak plate acceleration / g");
   app->add_option("--fstar", o.fstar, "dimensionless frequency f sqrt(H/g)");
@@ -24,7 +25,7 @@ void add_point_options(CLI::App* app, shake::PointOptions& o, bool& quick) {
       ->capture_default_str();
   app->add_option("--cycles", o.protocol.sampled, "sampled cycles")->capture_default_str();
   app->add_option("--phases", o.protocol.phases, "samples per cycle")->capture_default_str();
-  app->add_flag("--quick", quick, "short protocol (30 transient + 20 sampled cycles)");
+  app->add_flag("--quick", o.quick, "short protocol: 20 sampled cycles after >= 30 transient cycles and >= 60 time units");
   app->add_option("--out", o.out, "output folder (default: out/<method>/<case>)");
   app->add_option("--seed", o.seed, "random seed")->capture_default_str();
   app->add_option("--resume", o.resume, "continue the killed run in this folder");
@@ -40,9 +41,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   shake::MdOptions md;
-  bool md_quick = false;
   auto* md_cmd = app.add_subcommand("md", "one event-driven MD run");
-  add_point_options(md_cmd, md, md_quick);
+  add_point_options(md_cmd, md);
   md_cmd->add_option("--dim", md.dim, "particle dimension 1, 2 or 3")->capture_default_str();
   md_cmd->add_option("--Lx", md.Lx, "box size along x")->capture_default_str();
   md_cmd->add_option("--Ly", md.Ly, "box size along y")->capture_default_str();
@@ -53,9 +53,8 @@ int main(int argc, char** argv) {
   md_cmd->add_option("--queue", md.queue, "calendar | heap")->capture_default_str();
 
   shake::HydroOptions hy;
-  bool hy_quick = false;
   auto* hy_cmd = app.add_subcommand("hydro", "one granular-hydrodynamics run");
-  add_point_options(hy_cmd, hy, hy_quick);
+  add_point_options(hy_cmd, hy);
   auto add_hydro_options = [](CLI::App* c, shake::HydroOptions& h) {
     c->add_option("--grid-dim", h.grid_dim, "grid dimension 1 (column), 2 or 3")->capture_default_str();
     c->add_option("--scheme", h.scheme, "R (reference) or M (finite volume)")->capture_default_str();
@@ -71,9 +70,8 @@ int main(int argc, char** argv) {
   add_hydro_options(hy_cmd, hy);
 
   shake::SweepOptions sw;
-  bool sw_quick = false;
   auto* sw_cmd = app.add_subcommand("sweep", "continuum sweep over Gamma at fixed S");
-  add_point_options(sw_cmd, sw.point, sw_quick);
+  add_point_options(sw_cmd, sw.point);
   add_hydro_options(sw_cmd, sw.point);
   sw_cmd->add_option("--Gammas", sw.gammas, "list of Gamma values")->required()->expected(1, -1);
   sw_cmd->add_option("--jobs", sw.jobs, "points run at once")->capture_default_str();
@@ -99,23 +97,23 @@ int main(int argc, char** argv) {
 
   try {
     if (*md_cmd) {
-      if (md_quick) md.protocol = shake::quick_protocol();
       shake::run_md(md);
     } else if (*hy_cmd) {
-      if (hy_quick) hy.protocol = shake::quick_protocol();
       shake::run_hydro(hy);
     } else if (*sw_cmd) {
-      if (sw_quick) sw.point.protocol = shake::quick_protocol();
       shake::run_sweep(sw);
     } else if (*rp_cmd) {
       if (full) rp.quick = false;
       return shake::run_reproduce(rp);
     }
-  } catch (const shaken::InvalidParameter& e) {
+  } catch (const shake::Interrupted& e) {
     std::fprintf(stderr, "shake: %s\n", e.what());
+    return 130;
+  } catch (const shaken::InvalidParameter& e) {  // the message starts with "shaken: "
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const shaken::io::IoError& e) {
-    std::fprintf(stderr, "shake: %s\n", e.what());
+    std::fprintf(stderr, "%s\n", e.what());
     return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shake: error: %s\n", e.what());

@@ -97,7 +97,7 @@ std::vector<nlohmann::json> run_sweep(const SweepOptions& o) {
     char g[32];
     std::snprintf(g, sizeof g, "G%g", G);
     h.out = (fs::path(base) / g).string();
-    tasks.push_back({"hydro " + case_name(*h.S, G), hydro_cost(s, h.protocol),
+    tasks.push_back({"hydro " + case_name(*h.S, G), hydro_cost(s, protocol_of(h)),
                      [h] { return run_hydro(h, false); }});
   }
   return run_tasks(std::move(tasks), o.jobs);
@@ -148,7 +148,7 @@ std::string fmt(double v, const char* f = "%.3f") {
 int run_reproduce(const ReproduceOptions& o) {
   const fs::path root = o.out;
   fs::create_directories(root);
-  const Protocol protocol = o.quick ? quick_protocol() : Protocol{};
+  const Protocol paper{};
   std::vector<Task> tasks;
   std::vector<CaseResult> cases;
   for (double S : {8.0, 50.0})
@@ -165,9 +165,9 @@ int run_reproduce(const ReproduceOptions& o) {
         HydroOptions h;
         h.S = S;
         h.Gamma = G;
-        h.protocol = protocol;
+        h.quick = o.quick;
         h.out = sweep_dir(root, S, G).string();
-        tasks.push_back({"hydro " + case_name(S, G), hydro_cost(h.shaking(), protocol),
+        tasks.push_back({"hydro " + case_name(S, G), hydro_cost(h.shaking(), protocol_of(h)),
                          [h] { return run_hydro(h, false); }});
       }
   }
@@ -176,11 +176,11 @@ int run_reproduce(const ReproduceOptions& o) {
       MdOptions m;
       m.S = c.S;
       m.Gamma = c.Gamma;
-      m.protocol = protocol;
+      m.quick = o.quick;
       m.seed = o.seed;
       m.out = (root / "md" / case_name(c.S, c.Gamma)).string();
       // MD cost grows with the simulated time; weight it above the continuum's.
-      tasks.push_back({"md " + case_name(c.S, c.Gamma), 4.0 * hydro_cost(m.shaking(), protocol),
+      tasks.push_back({"md " + case_name(c.S, c.Gamma), 4.0 * hydro_cost(m.shaking(), protocol_of(m)),
                        [m] { return run_md(m, false); }});
     }
   }
@@ -235,16 +235,15 @@ int run_reproduce(const ReproduceOptions& o) {
     results.push_back(r);
   }
   nlohmann::json summary = {{"protocol", o.quick ? "quick" : "full"},
-                            {"transient_cycles", protocol.transient},
-                            {"sampled_cycles", protocol.sampled},
+                            {"sampled_cycles", o.quick ? 20 : paper.sampled},
                             {"wall_time_s", wall},
                             {"cases", results}};
   write_json(root / "results.json", summary);
   shaken::io::write_file_atomically(
-      root / "results.md", "# Reproduction (" + std::string(o.quick ? "quick" : "full") + " protocol: " +
-                               std::to_string(protocol.transient) + " transient + " +
-                               std::to_string(protocol.sampled) + " sampled cycles, wall time " +
-                               fmt(wall, "%.0f") + " s)\n\n" + md.str());
+      root / "results.md", "# Reproduction (" +
+                               std::string(o.quick ? "quick protocol: 20 sampled cycles after at least 30 transient cycles and 60 time units"
+                                                   : "full protocol: 150 transient + 100 sampled cycles") +
+                               ", wall time " + fmt(wall, "%.0f") + " s)\n\n" + md.str());
   std::printf("%s", md.str().c_str());
 
   if (o.figures) {

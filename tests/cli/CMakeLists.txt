@@ -47,3 +47,26 @@ shaken_cli_case(106 "A subcommand is required|subcommand is required")
 shaken_cli_case(109 "not expected|extras" fly)
 # Resuming from a folder that holds no run: exit 3 (input/output), naming the folder
 shaken_cli_case(3 "cannot open .*nonexistent_run" md --S 8 --Gamma 5 --resume ${_tmp}/nonexistent_run)
+# Resuming a folder of the other method, and a corrupt checkpoint (written by the setup below)
+file(MAKE_DIRECTORY ${_tmp}/hydro_run)
+file(WRITE ${_tmp}/hydro_run/run.json "{\"method\": \"hydro\"}")
+shaken_cli_case(3 "holds a 'hydro' run; resume it with .shake hydro --resume" md --resume ${_tmp}/hydro_run)
+file(MAKE_DIRECTORY ${_tmp}/bad_json)
+file(WRITE ${_tmp}/bad_json/run.json "{\"method\": \"md\", \"S\": ")
+shaken_cli_case(3 "malformed .*bad_json/run.json" md --resume ${_tmp}/bad_json)
+
+# Checkpoint and resume: a real signal to a real process, then --resume; the result
+# tables must be bit-identical to those of an uninterrupted run.
+add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro
+                 hydro --S 8 --Gamma 56.5 --transient 30 --cycles 20)
+add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> INT ${_tmp}/resume_md
+                 md --S 8 --Gamma 28.3 --transient 30 --cycles 20)
+set_tests_properties("cli/resume after SIGTERM is bit-identical (hydro)"
+                     "cli/resume after SIGINT is bit-identical (md)"
+                     PROPERTIES LABELS cli TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: bit-identical")
+add_test(NAME "cli/corrupt or mismatched checkpoints are refused"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt.sh $<TARGET_FILE:shake> ${_tmp}/corrupt)
+set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERTIES LABELS cli
+                     TIMEOUT 300 PASS_REGULAR_EXPRESSION "corrupt: refused")

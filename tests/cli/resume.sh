@@ -1,0 +1,26 @@
+#!/bin/sh
+# resume.sh SHAKE SIGNAL WORKDIR ARGS...: a run killed by SIGNAL mid-way and resumed with
+# --resume must produce result tables bit-identical to an uninterrupted run.
+set -u
+shake=$1; sig=$2; work=$3; shift 3
+rm -rf "$work"; mkdir -p "$work"
+"$shake" "$@" --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; exit 1; }
+"$shake" "$@" --checkpoint-seconds 0 --out "$work/cut" >"$work/cut.log" 2>&1 &
+pid=$!
+# Kill once the first checkpoint exists (the run is then mid-way).
+i=0
+while [ ! -f "$work/cut/checkpoint.bin" ]; do
+  i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
+  sleep 0.01
+done
+kill -"$sig" $pid
+wait $pid; rc=$?
+cat "$work/cut.log"
+if [ -f "$work/cut/manifest.json" ]; then echo "the run finished before the signal arrived"; exit 1; fi
+[ "$rc" -eq 130 ] || { echo "interrupted run exited with $rc, expected 130"; exit 1; }
+"$shake" "$1" --resume "$work/cut" || exit 1
+for f in profile_mean profile_phase zmax spectrum; do
+  cmp "$work/ref/$f.csv" "$work/cut/$f.csv" || { echo "$f.csv differs after resume"; exit 1; }
+done
+[ ! -f "$work/cut/checkpoint.bin" ] || { echo "checkpoint left behind after completion"; exit 1; }
+echo "resume: bit-identical tables after $sig"
