@@ -340,24 +340,72 @@ class ReferenceEngine {
   }
 
   // ------------------------------------------------------------ stabilisation
-  void smooth_low_density() {
-    const std::size_t N = grid_.size();
-    const double rate = prm_.reference.smoothing_rate;
-    const double* n = st_.fields[Fi::n].data();
+  int nthreads() const {
+#if defined(_OPENMP)
+    return threads_ > 0 ? threads_ : omp_get_max_threads();
+#else
+    return 1;
+#endif
+  }
+
+  /// exp(c x) over an array (xsimd).
+  static void exp_scaled(const double* x, double c, double* out, std::size_t N) {
     std::size_t i = 0;
     for (; i + B::size <= N; i += B::size)
-      xsimd::exp(B(-rate) * B::load_unaligned(n + i)).store_unaligned(s_.data() + i);
-    for (; i < N; ++i) s_[i] = std::exp(-rate * n[i]);
+      xsimd::exp(B(c) * B::load_unaligned(x + i)).store_unaligned(out + i);
+    for (; i < N; ++i) out[i] = std::exp(c * x[i]);
+  }
+
+  void smooth_low_density() {
+    const std::size_t N = grid_.size();
+    exp_scaled(st_.fields[Fi::n].data(), -prm_.reference.smoothing_rate, s_.data(), N);
     const int nz = grid_.nz();
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    [[maybe_unused]] const int nt = nthreads();
+    constexpr double third = 1.0 / 3.0;
     for (int f = Fi::u0; f <= Fi::T; ++f) {
       double* x = st_.fields[f].data();
-      for (const auto& c : cols_)
-        filter_z(x + c.base, tmp1_.data() + c.base, nz, 1.0 / 3.0, 1.0 / 3.0);
-      for (int a = D - 2; a >= 0; --a) {  // then along y and along x
-        filter_h(cols_, a, nz, tmp1_.data(), tmp2_.data(), 1.0 / 3.0);
-        std::swap(tmp1_, tmp2_);
+      double* t1 = tmp1_.data();
+      double* t2 = tmp2_.data();
+      const double* s = s_.data();
+      SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
+        // along z, then along y and along x (periodic); the last filter is fused with
+        // the blend X <- X + s (X̄ - X)
+        SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+        for (std::ptrdiff_t c = 0; c < nc; ++c) {
+          const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+          filter_z(x + b, t1 + b, nz, third, third);
+          if constexpr (D == 1)
+            for (int k = 0; k < nz; ++k) x[b + k] += s[b + k] * (t1[b + k] - x[b + k]);
+        }
+        if constexpr (D == 3) {
+          SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+          for (std::ptrdiff_t c = 0; c < nc; ++c) {
+            const auto& col = cols_[static_cast<std::size_t>(c)];
+            const double* xc = t1 + col.base;
+            const double* xp = t1 + col.plus[1];
+            const double* xm = t1 + col.minus[1];
+            double* o = t2 + col.base;
+            for (int k = 0; k < nz; ++k) o[k] = xc[k] + third * ((xm[k] - xc[k]) + (xp[k] - xc[k]));
+          }
+        }
+        if constexpr (D > 1) {
+          const double* src = D == 3 ? t2 : t1;
+          SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+          for (std::ptrdiff_t c = 0; c < nc; ++c) {
+            const auto& col = cols_[static_cast<std::size_t>(c)];
+            const double* xc = src + col.base;
+            const double* xp = src + col.plus[0];
+            const double* xm = src + col.minus[0];
+            double* xo = x + col.base;
+            const double* sc = s + col.base;
+            for (int k = 0; k < nz; ++k) {
+              const double bar = xc[k] + third * ((xm[k] - xc[k]) + (xp[k] - xc[k]));
+              xo[k] += sc[k] * (bar - xo[k]);
+            }
+          }
+        }
       }
-      for (std::size_t j = 0; j < N; ++j) x[j] += s_[j] * (tmp1_[j] - x[j]);
     }
   }
 
@@ -404,15 +452,28 @@ class ReferenceEngine {
     double nhalf = 0.5;
     if constexpr (requires { Model::nu_max; Model::volume; })
       nhalf = 0.5 * Model::nu_max / Model::volume;  // ν ≈ ν_max/2 (0.6207 for spheres)
-    const std::size_t N = grid_.size();
-    for (std::size_t i = 0; i < N; ++i) {
-      const double x = n[i] - nhalf;
-      tmp1_[i] = n[i] * std::exp(-100.0 * x * x);
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    [[maybe_unused]] const int nt = nthreads();
+    double* w = tmp1_.data();
+    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+      std::size_t k = 0;
+      for (; k + B::size <= nz; k += B::size) {
+        const B nn = B::load_unaligned(n + b + k), x = nn - B(nhalf);
+        (nn * xsimd::exp(B(-100.0) * x * x)).store_unaligned(w + b + k);
+      }
+      for (; k < nz; ++k) {
+        const double x = n[b + k] - nhalf;
+        w[b + k] = n[b + k] * std::exp(-100.0 * x * x);
+      }
     }
-    const double W = column_integral(tmp1_.data());
+    const double W = column_integral(w);
     if (!(W > 0.0)) return;
     const double f = deficit / W;
-    for (std::size_t i = 0; i < N; ++i) n[i] += f * tmp1_[i];
+    const std::size_t N = grid_.size();
+    for (std::size_t i = 0; i < N; ++i) n[i] += f * w[i];
   }
 
   void apply_bc() {

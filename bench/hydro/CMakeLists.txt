@@ -1,0 +1,6 @@
+# Granular hydrodynamics benchmarks (cell updates per second).
+find_package(OpenMP)
+shaken_add_benchmark(bench_hydro bench_hydro.cpp)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bench_hydro PRIVATE OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,107 @@
+// Continuum solver throughput. A cell update = one full right-hand-side evaluation and
+// stage update of all fields in one cell (scheme R: one Euler step of one node; scheme M:
+// one RK stage of one cell). Counter `cell_updates` is per second of CPU time for the
+// single-threaded cases and of real time (UseRealTime) for the threaded ones.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "shaken/hydro.hpp"
+
+using namespace shaken::hydro;
+
+namespace {
+template <int D>
+Params<D, model::Spheres> production(int threads) {
+  Params<D, model::Spheres> p;
+  p.shaking = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
+  p.threads = threads;
+  return p;
+}
+
+template <class S>
+void run(benchmark::State& state, S& s, double stages) {
+  for (int i = 0; i < 2000 / static_cast<int>(s.grid().columns()) + 5; ++i) s.step();  // warm up
+  for (auto _ : state) {
+    s.step();
+    benchmark::ClobberMemory();
+  }
+  state.counters["cell_updates"] = benchmark::Counter(
+      static_cast<double>(s.grid().size()) * stages, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["cells"] = static_cast<double>(s.grid().size());
+  state.SetLabel(std::string(xsimd::default_arch::name()));
+}
+}  // namespace
+
+template <class Scheme>
+static void BM_R_column(benchmark::State& state) {
+  Solver<1, model::Spheres, Scheme> s(production<1>(1));
+  run(state, s, 1.0);
+}
+BENCHMARK_TEMPLATE(BM_R_column, scheme::Reference);
+BENCHMARK_TEMPLATE(BM_R_column, scheme::ReferenceScalar);
+
+template <class Scheme>
+static void BM_R_2d(benchmark::State& state) {
+  Solver<2, model::Spheres, Scheme> s(production<2>(1));
+  run(state, s, 1.0);
+}
+BENCHMARK_TEMPLATE(BM_R_2d, scheme::Reference);
+
+template <class Scheme>
+static void BM_R_3d_production(benchmark::State& state) {
+  Solver<3, model::Spheres, Scheme> s(production<3>(static_cast<int>(state.range(0))));
+  run(state, s, 1.0);
+}
+BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::Reference)->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::ReferenceScalar)->Arg(1)->UseRealTime();
+
+static void BM_R_3d_large(benchmark::State& state) {
+  auto p = production<3>(static_cast<int>(state.range(0)));
+  p.box = {128.0, 128.0};  // 64 x 64 columns
+  p.Lz = 127.75;           // 512 nodes
+  Solver<3, model::Spheres> s(p);
+  run(state, s, 1.0);
+}
+BENCHMARK(BM_R_3d_large)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+template <class Stepper>
+static void BM_M_column(benchmark::State& state) {
+  Solver<1, model::Spheres, scheme::Muscl, Stepper> s(production<1>(1));
+  run(state, s, Stepper::stages);
+}
+BENCHMARK_TEMPLATE(BM_M_column, step::SspRk2);
+
+// The closure kernel alone (p, μ, λ, κ, γ from n, T over SoA arrays), SIMD vs scalar.
+template <bool Simd>
+static void BM_closures(benchmark::State& state) {
+  using B = xsimd::batch<double>;
+  const std::size_t N = 1281;
+  Array n(N), T(N), out(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    n[i] = 1e-5 + 1.1 * static_cast<double>(i) / N;
+    T[i] = 0.02 + 10.0 * static_cast<double>(i % 97) / 97;
+  }
+  model::Spheres::Params prm;
+  for (auto _ : state) {
+    std::size_t i = 0;
+    if constexpr (Simd) {
+      for (; i + B::size <= N; i += B::size) {
+        const auto c = model::Spheres::closures(B::load_aligned(&n[i]), B::load_aligned(&T[i]), prm);
+        (c.p + c.mu + c.lambda + c.kappa + c.gamma).store_aligned(&out[i]);
+      }
+    }
+    for (; i < N; ++i) {
+      const auto c = model::Spheres::closures(n[i], T[i], prm);
+      out[i] = c.p + c.mu + c.lambda + c.kappa + c.gamma;
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["cells"] = benchmark::Counter(static_cast<double>(N),
+                                               benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_TEMPLATE(BM_closures, true);
+BENCHMARK_TEMPLATE(BM_closures, false);
+
+BENCHMARK_MAIN();
