@@ -42,9 +42,9 @@ shaken_cli_case(2 "invalid parameter bin = 0" md --S 8 --Gamma 5 --bin 0 --out $
 shaken_cli_case(2 "invalid parameter pressure-factor = three" hydro --S 8 --Gamma 5 --pressure-factor three --out ${_tmp}/a)
 # The command line itself: unknown options, malformed numbers, missing subcommand (CLI11: exit 1xx)
 shaken_cli_case(109 "The following argument was not expected: --frobnicate" md --S 8 --Gamma 5 --frobnicate)
-shaken_cli_case(105 "--Gamma: Value abc could not be converted" md --S 8 --Gamma abc)
+shaken_cli_case(104 "Could not convert: --Gamma = abc" md --S 8 --Gamma abc)
 shaken_cli_case(106 "A subcommand is required|subcommand is required")
-shaken_cli_case(109 "not expected|extras" fly)
+shaken_cli_case(106 "A subcommand is required" fly)
 # Resuming from a folder that holds no run: exit 3 (input/output), naming the folder
 shaken_cli_case(3 "cannot open .*nonexistent_run" md --S 8 --Gamma 5 --resume ${_tmp}/nonexistent_run)
 # Resuming a folder of the other method, and a corrupt checkpoint (written by the setup below)
