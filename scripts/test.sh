@@ -1,16 +1,28 @@
 #!/usr/bin/env bash
-# The test command: installs missing packages, builds the test preset and runs the unit
-# suite, then the long physics validation (ctest label `validation`).
-#   scripts/test.sh           everything (what CI runs)
-#   scripts/test.sh --quick   unit suite only
+# The test command. Installs the missing Debian packages, then
+#   1. builds the `test` preset (optimised, assertions on) and runs the unit suite,
+#   2. runs the long physics validation (ctest label `validation`),
+#   3. builds the `sanitize` preset (ASan + UBSan) and runs the unit suite under it,
+#   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign.
+#   scripts/test.sh           all four (what CI runs)
+#   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
 shaken_install_missing "${shaken_packages_build[@]}" "${shaken_packages_plot[@]}"
+quick=0
+[ "${1:-}" = "--quick" ] && quick=1
+[ "$quick" = 1 ] || shaken_install_missing clang
 
-start=$(date +%s)
+t0=$(date +%s)
+lap() { echo "shaken: $1 finished after $(( $(date +%s) - t0 )) s"; }
 cmake --workflow --preset test
-if [ "${1:-}" != "--quick" ]; then
+lap "unit suite"
+if [ "$quick" = 0 ]; then
   ctest --preset validation
+  lap "validation"
+  cmake --workflow --preset sanitize
+  lap "sanitizer suite"
+  cmake --workflow --preset fuzz
+  lap "fuzz smoke run"
 fi
-echo "shaken: tests finished in $(( $(date +%s) - start )) s"

@@ -57,3 +57,13 @@ TEST_CASE("checkpoints with the wrong version, kind, parameters, checksum or len
   CHECK_THROWS_WITH_AS(decode_checkpoint("not a checkpoint at all, really", "ck", "md/3", fp),
                        "shaken: checkpoint ck is not a shaken checkpoint", IoError);
 }
+
+TEST_CASE("empty vectors round-trip (no copy from or to a null pointer)") {
+  BinaryWriter w;
+  w.put(std::vector<double>{});
+  w.put(std::vector<std::uint64_t>{});
+  BinaryReader r(w.bytes(), "empty");
+  CHECK(r.get_vector<double>().empty());
+  CHECK(r.get_vector<std::uint64_t>().empty());
+  CHECK(r.at_end());
+}

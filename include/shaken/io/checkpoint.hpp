@@ -50,7 +50,7 @@ class BinaryWriter {
     requires std::is_trivially_copyable_v<T>
   void put(const std::vector<T>& v) {
     put<std::uint64_t>(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void put(std::string_view s) {
     put<std::uint64_t>(s.size());
@@ -85,7 +85,7 @@ class BinaryReader {
     if (n > (bytes_.size() - pos_) / (sizeof(T) ? sizeof(T) : 1))
       throw IoError("shaken: checkpoint " + source_ + " is truncated or corrupt (vector length)");
     std::vector<T> v(n);
-    std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));  // data() may be null when empty
     pos_ += n * sizeof(T);
     return v;
   }
