@@ -122,7 +122,50 @@ class CellList {
   /// is the periodic image offset to add to j's position.
   template <class F>
   void for_neighbours(const std::array<int, Dim>& c, F&& f) const {
+    // Per axis: the three neighbouring coordinates (wrapped), their image shifts and
+    // whether they exist; then the 3^Dim combinations.
+    int idx[Dim][3];
+    double sh[Dim][3];
+    bool ok[Dim][3];
+    for (int a = 0; a < Dim; ++a)
+      for (int o = 0; o < 3; ++o) {
+        int x = c[a] + o - 1;
+        double s = 0.0;
+        bool valid = true;
+        if (x < 0) {
+          valid = periodic_[a];
+          x += n_[a];
+          s = -len_[a];
+        } else if (x >= n_[a]) {
+          valid = periodic_[a];
+          x -= n_[a];
+          s = len_[a];
+        }
+        idx[a][o] = x * stride_[a];
+        sh[a][o] = s;
+        ok[a][o] = valid;
+      }
     for (int k = 0; k < n_neighbours; ++k) {
+      int flat = 0;
+      Vec<Dim> shift;
+      bool skip = false;
+      for (int a = 0; a < Dim; ++a) {
+        const int o = offsets_[k][a] + 1;
+        skip = skip || !ok[a][o];
+        flat += idx[a][o];
+        shift[a] = sh[a][o];
+      }
+      if (skip) continue;
+      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+    }
+  }
+
+  /// Like for_neighbours, but only the slab of cells at offset `dir` along `axis` (the
+  /// cells that came into range after a move of the centre cell by `dir` along `axis`).
+  template <class F>
+  void for_slab(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
+    for (int k = 0; k < n_neighbours; ++k) {
+      if (offsets_[k][axis] != dir) continue;
       int flat = 0;
       Vec<Dim> shift = Vec<Dim>::Zero();
       bool skip = false;

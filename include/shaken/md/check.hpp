@@ -43,7 +43,7 @@ ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy
     double s = 0.0;
     for (int a = 0; a < Dim; ++a) {
       double d = r[i][a] - r[j][a];
-      if (a < Dim - 1 || periodic_vertical) d -= len[a] * std::round(d / len[a]);
+      if (a < Dim - 1 || periodic_vertical) d -= len[a] * std::nearbyint(d / len[a]);
       s += d * d;
     }
     return s;

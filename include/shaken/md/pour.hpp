@@ -43,9 +43,20 @@ std::vector<ParticleState<Dim>> pour(const Layer<Dim>& layer, const PourOptions&
   len[Dim - 1] = layer.height;
   std::array<std::int64_t, Dim> k{};
   std::array<double, Dim> step{}, origin{};
+  bool centred = false;  // body-centred basis (two sites per lattice cell)
   if (opt.periodic_vertical) {
+    // Simple cubic if its spacing is >= 1; otherwise body-centred (nearest distance
+    // a sqrt(d)/2), which fits up to packing fraction 0.68 in 3-D and 0.785 in 2-D.
     double vol = 1.0;
     for (double L : len) vol *= L;
+    auto fill = [&](double min_cell, int basis) {
+      std::int64_t total = basis;
+      for (int a = 0; a < Dim; ++a) {
+        k[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(len[a] / min_cell)));
+        total *= k[a];
+      }
+      return total;
+    };
     const double a0 = std::pow(vol / static_cast<double>(N), 1.0 / Dim);
     std::int64_t total = 1;
     for (int a = 0; a < Dim; ++a) {
@@ -59,10 +70,16 @@ std::vector<ParticleState<Dim>> pour(const Layer<Dim>& layer, const PourOptions&
       total = total / k[best] * (k[best] + 1);
       ++k[best];
     }
+    bool fits = true;
+    for (int a = 0; a < Dim; ++a) fits = fits && len[a] / static_cast<double>(k[a]) >= 1.0 + 1e-9;
+    if (!fits && Dim > 1) {
+      const double cell = 2.0 / std::sqrt(static_cast<double>(Dim)) * (1.0 + 1e-9);
+      if (fill(cell, 2) >= N) centred = true;
+    }
     for (int a = 0; a < Dim; ++a) {
       step[a] = len[a] / static_cast<double>(k[a]);
       origin[a] = 0.5 * step[a];
-      if (step[a] < 1.0 + 1e-9)
+      if (!centred && step[a] < 1.0 + 1e-9)
         throw InvalidParameter("N", std::to_string(N),
                                "a count that fits on a lattice of spacing >= 1 in this box");
     }
@@ -85,11 +102,13 @@ std::vector<ParticleState<Dim>> pour(const Layer<Dim>& layer, const PourOptions&
                                  InvalidParameter::format(top) + ")");
   }
   for (std::int64_t n = 0; n < N; ++n) {
-    std::int64_t rem = n;
+    std::int64_t rem = centred ? n / 2 : n;
+    const double shift = (centred && n % 2 == 1) ? 0.5 : 0.0;
     for (int a = 0; a < Dim; ++a) {
       const std::int64_t c = rem % k[a];
       rem /= k[a];
-      ps[n].r[a] = origin[a] + step[a] * static_cast<double>(c);
+      ps[n].r[a] = origin[a] + step[a] * (static_cast<double>(c) + shift);
+      if (ps[n].r[a] >= len[a]) ps[n].r[a] -= len[a];
     }
   }
   std::mt19937_64 gen(opt.seed);

@@ -183,6 +183,9 @@ class EventDriven {
     next_cycle_ = s.next_cycle;
     budget_ = std::move(s.budget);
     cnt_.assign(ps_.size(), 0);
+    cand_.assign(ps_.size() * kCand, Candidate{never, 0, 0});
+    ncand_.assign(ps_.size(), 0);
+    dropped_.assign(ps_.size(), never);
     synchronize();
     initial_energy_ = s.initial_energy;
     if (counters_.events() == 0 && s.initial_energy == 0.0) initial_energy_ = energy();
@@ -327,6 +330,7 @@ class EventDriven {
     std::size_t q = 0;
     if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
     return ps_.capacity() * sizeof(ParticleState<Dim>) + cnt_.capacity() * 4 +
+           cand_.capacity() * sizeof(Candidate) + ncand_.capacity() + dropped_.capacity() * 8 +
            cells_.memory_bytes() + q;
   }
 
@@ -365,23 +369,102 @@ class EventDriven {
          0, 0, EventKind::cycle);
   }
 
-  /// Predicts particle i's earliest event (i must be at time now_) and pushes it.
-  /// Returns its absolute time (or +inf).
+  // ------------------------------------------------------------ prediction
+  // Each particle keeps its kCand earliest finite pair candidates (time, partner, partner's
+  // counter at prediction), sorted by time. They stay exact while the partner's counter is
+  // unchanged, so a stale-partner pop or a cell crossing does not need a full rescan of
+  // the 3^d cells: the owner's next event is the earliest valid candidate (plus its own
+  // cell/wall events, recomputed), and after a crossing only the newly entered slab of
+  // cells is scanned. If candidates were dropped for lack of room, the earliest dropped
+  // time is kept; a full rescan happens whenever the list cannot prove its minimum.
+  static constexpr int kCand = 8;
+  struct Candidate {
+    double t;
+    std::int32_t j;
+    std::uint32_t cj;
+  };
+
+  void add_candidate(int i, double t, std::int32_t j) {
+    Candidate* c = &cand_[static_cast<std::size_t>(i) * kCand];
+    int n = ncand_[i];
+    if (n == kCand) {
+      if (!(t < c[n - 1].t)) {
+        if (t < dropped_[i]) dropped_[i] = t;
+        return;
+      }
+      if (c[n - 1].t < dropped_[i]) dropped_[i] = c[n - 1].t;
+      --n;
+    }
+    int k = n;
+    while (k > 0 && t < c[k - 1].t) {
+      c[k] = c[k - 1];
+      --k;
+    }
+    c[k] = Candidate{t, j, cnt_[j]};
+    ncand_[i] = static_cast<std::uint8_t>(n + 1);
+  }
+
+  template <class Cells>
+  void scan_pairs(int i, Cells&& for_cells) {
+    const ParticleState<Dim>& p = ps_[i];
+    const double now = now_, g = g_;
+    for_cells([&](int j, const Vec<Dim>& shift) {
+      if (j == i) return;
+      const ParticleState<Dim>& q = ps_[j];
+      const double dt = now - q.t;
+      Vec<Dim> dr = p.r - q.r - shift - q.v * dt;
+      dr[Dim - 1] += 0.5 * g * dt * dt;
+      Vec<Dim> dv = p.v - q.v;
+      dv[Dim - 1] += g * dt;
+      const double tau = pair_time<Dim>(dr, dv, 1.0);
+      if (tau < never) add_candidate(i, now + tau, j);
+    });
+  }
+
+  /// Full prediction of particle i (at time now_): rescans all neighbouring cells.
   double predict(int i) {
+    ncand_[i] = 0;
+    dropped_[i] = never;
+    scan_pairs(i, [&](auto&& f) { cells_.for_neighbours(cells_.coord(i), f); });
+    return schedule(i);
+  }
+
+  /// Prediction after a cell crossing along axis `axis` in direction `dir`: only the slab
+  /// of cells newly in range is scanned; earlier candidates stay valid.
+  double predict_crossed(int i, int axis, int dir) {
+    scan_pairs(i, [&](auto&& f) { cells_.for_slab(cells_.coord(i), axis, dir, f); });
+    return schedule(i);
+  }
+
+  /// Pushes i's earliest event: its cell exit, ceiling and plate events (recomputed) and
+  /// the earliest valid pair candidate (falls back to a full rescan if unprovable).
+  double schedule(int i) {
+    // Earliest valid pair candidate; drop invalid ones from the front.
+    Candidate* c = &cand_[static_cast<std::size_t>(i) * kCand];
+    int n = ncand_[i];
+    int first = 0;
+    while (first < n && cnt_[c[first].j] != c[first].cj) ++first;
+    if (first > 0) {
+      for (int k = first; k < n; ++k) c[k - first] = c[k];
+      n -= first;
+      ncand_[i] = static_cast<std::uint8_t>(n);
+    }
+    if (dropped_[i] < never && (n == 0 || c[0].t > dropped_[i])) return predict(i);
+
     const ParticleState<Dim>& p = ps_[i];
     double best = never;
     EventKind kind = EventKind::cell;
     std::int32_t partner = -1;
-    const auto& c = cells_.coord(i);
+    const auto& cc = cells_.coord(i);
     for (int a = 0; a < Dim; ++a) {
-      const double lo = c[a] * cells_.width(a);
+      const double lo = cc[a] * cells_.width(a);
       const double hi = lo + cells_.width(a);
       bool up = false;
       const double ga = (a == Dim - 1) ? g_ : 0.0;
       const double tau = cell_exit_time(p.r[a], p.v[a], ga, lo, hi, up);
       if (a == Dim - 1 && !periodic_vertical) {
-        if (up && c[a] == cells_.cells(a) - 1) continue;
-        if (!up && c[a] == 0) continue;
+        if (up && cc[a] == cells_.cells(a) - 1) continue;
+        if (!up && cc[a] == 0) continue;
       }
       if (tau < best) {
         best = tau;
@@ -396,22 +479,11 @@ class EventDriven {
         partner = -1;
       }
     }
-    const double now = now_, g = g_;
-    cells_.for_neighbours(c, [&](int j, const Vec<Dim>& shift) {
-      if (j == i) return;
-      const ParticleState<Dim>& q = ps_[j];
-      const double dt = now - q.t;
-      Vec<Dim> dr = p.r - q.r - shift - q.v * dt;
-      dr[Dim - 1] += 0.5 * g * dt * dt;
-      Vec<Dim> dv = p.v - q.v;
-      dv[Dim - 1] += g * dt;
-      const double tau = pair_time<Dim>(dr, dv, 1.0);
-      if (tau < best) {
-        best = tau;
-        kind = EventKind::pair;
-        partner = j;
-      }
-    });
+    if (n > 0 && c[0].t - now_ < best) {
+      best = c[0].t - now_;
+      kind = EventKind::pair;
+      partner = c[0].j;
+    }
     if constexpr (!periodic_vertical) {
       const PlateHit h = plate_time(p.r[Dim - 1], p.v[Dim - 1], now_, plate_, g_, radius, best);
       if (h.tau <= best && h.tau < never) {
@@ -421,8 +493,8 @@ class EventDriven {
       }
     }
     if (!(best < never)) return never;
-    const double t = now_ + best;
-    const std::uint32_t cj = (kind == EventKind::pair) ? cnt_[partner] : 0u;
+    const double t = (kind == EventKind::pair) ? c[0].t : now_ + best;
+    const std::uint32_t cj = (kind == EventKind::pair) ? c[0].cj : 0u;
     push(t, i, partner, cnt_[i], cj, kind);
     return t;
   }
@@ -436,10 +508,10 @@ class EventDriven {
           ++counters_.stale;
           return;
         }
-        if (cnt_[j] != e.cj) {  // partner changed: i's prediction must be redone
+        if (cnt_[j] != e.cj) {  // partner changed: i's next event from its candidates
           ++counters_.stale;
           advance(ps_[i], now_, g_);
-          predict(i);
+          schedule(i);
           return;
         }
         auto& a = ps_[i];
@@ -450,7 +522,7 @@ class EventDriven {
         for (int ax = 0; ax < Dim; ++ax) {
           if (ax == Dim - 1 && !periodic_vertical) break;
           const double L = cells_.length(ax);
-          dr[ax] -= L * std::round(dr[ax] / L);
+          dr[ax] -= L * std::nearbyint(dr[ax] / L);
         }
         const double dist = dr.norm();
         const Vec<Dim> k = dr / dist;
@@ -514,7 +586,7 @@ class EventDriven {
         a.r[ax] += cells_.move(i, ax, dir);
         ++counters_.cell;
         record(e);
-        predict(i);
+        predict_crossed(i, ax, dir);
         return;
       }
       case EventKind::sample: {
@@ -551,6 +623,9 @@ class EventDriven {
   double initial_energy_ = 0.0;
   std::vector<ParticleState<Dim>> ps_;
   std::vector<std::uint32_t> cnt_;
+  std::vector<Candidate> cand_;
+  std::vector<std::uint8_t> ncand_;
+  std::vector<double> dropped_;
   CellList<Dim> cells_;
   Queue queue_{};
   std::uint64_t seq_ = 0;

@@ -54,8 +54,8 @@ TEST_CASE("1-D Tonks gas: Z = 1/(1 - nu) within 1 %") {
   for (double nu : {0.1, 0.3, 0.5}) {
     const auto m = run_gas<1>(1000, nu, 1000000);
     MESSAGE("1-D nu = " << nu << ": Z = " << m.Z << " (Tonks " << 1 / (1 - nu) << ")");
-    CHECK(m.Z == doctest::Approx(1.0 / (1.0 - nu)).epsilon(0.01));
-    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(1, nu, m.n, m.T)).epsilon(0.01));
+    CHECK(m.Z == doctest::Approx(1.0 / (1.0 - nu)).epsilon(0.01).scale(0.0));
+    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(1, nu, m.n, m.T)).epsilon(0.01).scale(0.0));
   }
 }
 
@@ -65,11 +65,11 @@ TEST_CASE("2-D Henderson: Z = (1 + phi^2/8)/(1 - phi)^2 within 2 %; omega_c; chi
     const double Zh = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
     MESSAGE("2-D phi = " << phi << ": Z = " << m.Z << " (Henderson " << Zh << "), omega = "
                          << m.omega << ", (Z-1)/omega = " << (m.Z - 1) / m.omega);
-    CHECK(m.Z == doctest::Approx(Zh).epsilon(0.02));
-    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(2, phi, m.n, m.T)).epsilon(0.01));
+    CHECK(m.Z == doctest::Approx(Zh).epsilon(0.02).scale(0.0));
+    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(2, phi, m.n, m.T)).epsilon(0.01).scale(0.0));
     if (phi == 0.3) {
-      CHECK(m.omega / std::sqrt(m.T) == doctest::Approx(2.40068).epsilon(0.02));
-      CHECK(chi_free(2, phi, m.n, 1.0) == doctest::Approx(0.443113).epsilon(1e-5));
+      CHECK(m.omega / std::sqrt(m.T) == doctest::Approx(2.40068).epsilon(0.02).scale(0.0));
+      CHECK(chi_free(2, phi, m.n, 1.0) == doctest::Approx(0.443113).epsilon(1e-5).scale(0.0));
     }
   }
 }
@@ -80,11 +80,11 @@ TEST_CASE("3-D Carnahan-Starling: Z within 1.5 % for nu <= 0.4; omega_c; chi-fre
     const double Zcs = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
     MESSAGE("3-D nu = " << nu << ": Z = " << m.Z << " (CS " << Zcs << "), omega = " << m.omega
                         << ", (Z-1)/omega = " << (m.Z - 1) / m.omega);
-    CHECK(m.Z == doctest::Approx(Zcs).epsilon(0.015));
-    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(3, nu, m.n, m.T)).epsilon(0.01));
+    CHECK(m.Z == doctest::Approx(Zcs).epsilon(0.015).scale(0.0));
+    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(3, nu, m.n, m.T)).epsilon(0.01).scale(0.0));
     if (nu == 0.1) {
-      CHECK(m.omega / std::sqrt(m.T) == doctest::Approx(1.76454).epsilon(0.02));
-      CHECK(chi_free(3, nu, m.n, 1.0) == doctest::Approx(0.295409).epsilon(1e-5));
+      CHECK(m.omega / std::sqrt(m.T) == doctest::Approx(1.76454).epsilon(0.02).scale(0.0));
+      CHECK(chi_free(3, nu, m.n, 1.0) == doctest::Approx(0.295409).epsilon(1e-5).scale(0.0));
     }
   }
 }

@@ -38,7 +38,7 @@ TEST_CASE("static plate: time-averaged force on the plate equals the weight with
   const double F = ((d.plate_impulse - d0.plate_impulse) - (d.ceiling_impulse - d0.ceiling_impulse)) /
                    (sim.time() - t0);
   MESSAGE("static plate: F / (N m g) = " << F / 300.0);
-  CHECK(F / 300.0 == doctest::Approx(1.0).epsilon(0.01));
+  CHECK(F / 300.0 == doctest::Approx(1.0).epsilon(0.01).scale(0.0));
 }
 
 TEST_CASE("oscillating plate, inelastic layer: cycle-averaged plate force = weight within 1 %") {
@@ -56,7 +56,7 @@ TEST_CASE("oscillating plate, inelastic layer: cycle-averaged plate force = weig
   const double F = ((d.plate_impulse - d0.plate_impulse) - (d.ceiling_impulse - d0.ceiling_impulse)) /
                    (sim.time() - t0);
   MESSAGE("oscillating plate (N = " << N << ", Gamma = 28.3): F / (N m g) = " << F / N);
-  CHECK(F / N == doctest::Approx(1.0).epsilon(0.01));
+  CHECK(F / N == doctest::Approx(1.0).epsilon(0.01).scale(0.0));
   CHECK(check_configuration(sim).ok(1e-9));
   CHECK(sim.counters().same_time == 0);
 }
@@ -66,7 +66,9 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
   // pressure n T Z_CS(ν) equals g times the number of particles per area above z
   // (the integrated hydrostatic equation T d(n Z)/dz = -n g).
   Params<3, restitution::Elastic> p;
-  p.layer = Layer<3>::with_particles({10.0, 10.0}, 80.0, 150);
+  // N = 600 in 20 x 20: the microcanonical (fixed-E) correction to the local T, of order
+  // g (z - z_cm) / (N T), is below 1 % at the top of the checked range.
+  p.layer = Layer<3>::with_particles({20.0, 20.0}, 80.0, 600);
   p.temperature = 5.0;
   p.sample_start = 50.0;
   p.sample_interval = 0.5;
@@ -79,14 +81,14 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     acc.add(s.particles, 0);
     double k = 0.0;
     for (const auto& q : s.particles) k += q.v.squaredNorm();
-    Tsum += k / (3.0 * 150.0);
+    Tsum += k / (3.0 * 600.0);
     ++snaps;
   });
   sim.run_until(50.0 + 0.5 * 3000);
   REQUIRE(snaps == 3000);
   const double T = Tsum / snaps;
   const auto prof = acc.total();
-  const double C = 100.0, dz = 0.5;
+  const double C = 400.0, dz = 0.5;
   const std::size_t nb = prof.n.size();
   std::vector<double> above(nb, 0.0);  // particles per area with centre above bin centre
   double run = 0.0;
@@ -94,7 +96,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     above[k] = run + 0.5 * prof.n[k] * dz;
     run += prof.n[k] * dz;
   }
-  CHECK(run * C == doctest::Approx(150.0).epsilon(1e-12));
+  CHECK(run * C == doctest::Approx(600.0).epsilon(1e-12).scale(0.0));
   const double n0 = *std::max_element(prof.n.begin(), prof.n.begin() + 6);
   int checked = 0;
   double worst = 0.0;
@@ -104,10 +106,10 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     const double Z = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
     const double lhs = prof.n[k] * T * Z, rhs = 1.0 * above[k];
     worst = std::max(worst, std::abs(lhs / rhs - 1.0));
-    INFO("z = " << prof.z[k] << ", n = " << prof.n[k]);
-    CHECK(lhs == doctest::Approx(rhs).epsilon(0.03));
+    INFO("z = " << prof.z[k] << ", n = " << prof.n[k] << ", T_z = " << prof.Ta[k][2] << ", T = " << prof.T[k]);
+    CHECK(lhs == doctest::Approx(rhs).epsilon(0.03).scale(0.0));
     // Uniform temperature.
-    CHECK(prof.T[k] == doctest::Approx(T).epsilon(0.03));
+    CHECK(prof.T[k] == doctest::Approx(T).epsilon(0.03).scale(0.0));
     ++checked;
   }
   MESSAGE("barometric: T = " << T << ", bins checked " << checked << ", worst deviation " << worst);

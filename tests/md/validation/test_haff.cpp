@@ -40,7 +40,7 @@ double worst_haff_error(int N, double nu, double e, double chi, double T_stop, d
     sim.restitution().e = e;
     const double n = N / std::pow(L, D);
     const double c = haff_c(D, e, n, chi);
-    CHECK(c == doctest::Approx(expect_c).epsilon(1e-4));
+    CHECK(c == doctest::Approx(expect_c).epsilon(1e-4).scale(0.0));
     const double T0 = sim.temperature(), t0 = sim.time();
     const double t_end = (1.0 / std::sqrt(T_stop) - 1.0) * 2.0 / (c * std::sqrt(T0));
     for (int k = 1; k <= points; ++k) {
@@ -76,5 +76,5 @@ TEST_CASE("Haff's law, 1-D, nu = 0.1, e = 0.99: early decay within 5 %") {
   const double w = worst_haff_error<1>(2000, nu, 0.99, chi, 0.8, haff_c(1, 0.99, nu, chi));
   MESSAGE("1-D worst relative deviation from Haff: " << w);
   CHECK(w < 0.05);
-  CHECK(haff_c(1, 0.9, nu, chi) == doctest::Approx(0.023821).epsilon(1e-4));
+  CHECK(haff_c(1, 0.9, nu, chi) == doctest::Approx(0.023821).epsilon(1e-4).scale(0.0));
 }

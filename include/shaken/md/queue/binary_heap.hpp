@@ -4,7 +4,7 @@
 // Queue interface (shared by every queue policy, see md/queue/concept.hpp):
 //   void push(const Event&);  Event pop();  const Event& top();  bool empty() const;
 //   std::size_t size() const;  void clear();
-//   void tune(double now, double mean_dt);  // hint: mean time between pops (may be ignored)
+//   void tune(double now, double mean_dt);  // re-tune after a rebuild (hint may be ignored)
 
 #include <algorithm>
 #include <cstddef>

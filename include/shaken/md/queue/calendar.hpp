@@ -41,6 +41,7 @@ class Calendar {
     --size_;
     --n_ring_;
     min_valid_ = false;
+    ++pops_since_rebuild_;
     // Self-tuning from the observed pop rate.
     if (++pops_ == 1) t_first_ = e.t;
     if (pops_ >= check_at_) {
@@ -66,12 +67,11 @@ class Calendar {
     min_valid_ = false;
     pops_ = 0;
     check_at_ = 1024;
+    pops_since_rebuild_ = 0;
     have_cur_ = false;
   }
   /// Hint from the simulator: mean time between pops (e.g. after a rebuild).
-  void tune(double, double mean_dt) {
-    if (mean_dt > 0.0 && std::isfinite(mean_dt)) rebuild(kPerBucket * mean_dt, wanted_buckets());
-  }
+  void tune(double, double) { rebuild(0.0, wanted_buckets()); }
   double width() const noexcept { return width_; }
   std::size_t buckets() const noexcept { return nb_; }
   std::size_t memory_bytes() const noexcept {
@@ -82,7 +82,8 @@ class Calendar {
   }
 
  private:
-  static constexpr double kPerBucket = 2.0;  // target pops per bucket
+  static constexpr double kPerBucket = 2.0;     // target pops per bucket
+  static constexpr std::size_t kCrowded = 256;  // bucket size that forces a re-tune
 
   std::size_t wanted_buckets() const {
     return std::bit_ceil(std::max<std::size_t>(1024, 2 * size_));
@@ -137,6 +138,9 @@ class Calendar {
 
   void find_min() {
     if (min_valid_) return;
+    // A crowded bucket means the width is far too large (e.g. before the first tuning):
+    // rebuild with a width estimated from the pending events themselves.
+    if (slots_[cur_ & mask_].size() > kCrowded && pops_since_rebuild_ > 64) rebuild(0.0, wanted_buckets());
     while (slots_[cur_ & mask_].empty()) {
       if (n_ring_ == 0) {  // jump straight to the earliest overflow event
         std::int64_t b = bucket(overflow_.front().t);
@@ -174,6 +178,12 @@ class Calendar {
     const std::size_t keep_check = check_at_;
     // The new window must start at the earliest pending event so nothing lands behind it.
     std::sort(all.begin(), all.end(), earlier);
+    if (!(width > 0.0)) {  // estimate: kPerBucket × spacing of the earliest pending events
+      const std::size_t m = std::min<std::size_t>(all.size() > 0 ? all.size() - 1 : 0, 2048);
+      const double w = m > 0 ? kPerBucket * (all[m].t - all[0].t) / static_cast<double>(m) : 0.0;
+      width = (w > 0.0 && std::isfinite(w)) ? w : width_;
+    }
+    pops_since_rebuild_ = 0;
     if (buckets != nb_) {
       reset(width, buckets);
     } else {
@@ -201,7 +211,7 @@ class Calendar {
   std::size_t size_ = 0, n_ring_ = 0;
   std::size_t min_idx_ = 0;
   bool min_valid_ = false;
-  std::size_t pops_ = 0, check_at_ = 1024;
+  std::size_t pops_ = 0, check_at_ = 1024, pops_since_rebuild_ = 0;
   double t_first_ = 0.0;
 };
 
