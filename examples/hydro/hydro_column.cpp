@@ -45,5 +45,7 @@ int main(int argc, char** argv) {
       static_cast<double>(solver.steps()) / (cycles + 0.25), wall, wall / (cycles + 0.25),
       solver.dt(), solver.column_mass(), static_cast<unsigned long long>(d.negative_T.count),
       static_cast<unsigned long long>(d.density_floor.count), d.max_abs_mass_correction);
+  std::printf("last dt limits: diffusive %.3g, advective %.3g, cooling %.3g\n", d.dt_diffusive,
+              d.dt_advective, d.dt_cooling);
   return 0;
 }

@@ -103,3 +103,48 @@ TEST_CASE("SIMD path equals the scalar path (1-D column and 3-D box)") {
     CHECK(m < 1e-9);
   }
 }
+
+TEST_CASE("scheme M: laterally uniform 3-D run equals the 1-D column; mass conserved") {
+  using M1 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
+  using M3 = Solver<3, model::Spheres, scheme::Muscl, step::SspRk2>;
+  auto p1 = uniform_layer_params<1>();
+  auto p3 = uniform_layer_params<3>();
+  p1.muscl.density_floor = p3.muscl.density_floor = 1e-12;  // floors never act here
+  M1 s1(p1);
+  M3 s3(p3);
+  const double m0 = s1.column_mass();
+  double drift = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    s1.step();
+    s3.step();
+    drift = std::max(drift, std::abs(s1.column_mass() / m0 - 1.0));
+  }
+  const auto h1 = s1.profile(), h3 = s3.profile();
+  const double dn = max_rel_diff(h3.n, h1.n, 1e-12), dT = max_rel_diff(h3.T, h1.T, 1e-12);
+  MESSAGE("scheme M after 300 steps: 3-D vs 1-D n " << dn << ", T " << dT
+          << "; largest column-mass drift " << drift << ", floor hits "
+          << s1.diagnostics().density_floor.count);
+  CHECK(s1.diagnostics().density_floor.count == 0);
+  CHECK(drift < 1e-12);
+  CHECK(dn < 1e-11);
+  CHECK(dT < 1e-11);
+  CHECK(std::abs(s3.column_mass() / m0 - 1.0) < 1e-12);
+}
+
+TEST_CASE("scheme M in 3-D with lateral noise conserves mass and stays finite") {
+  using M3 = Solver<3, model::Spheres, scheme::Muscl, step::SspRk3>;
+  Params<3, model::Spheres> q;
+  q.shaking = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
+  q.Lz = 20.0;
+  q.box = {6.0, 8.0};
+  q.muscl.density_floor = 1e-12;
+  M3 s(q);
+  const double m0 = s.column_mass();
+  for (int i = 0; i < 200; ++i) s.step();
+  CHECK(s.diagnostics().density_floor.count == 0);
+  CHECK(std::abs(s.column_mass() / m0 - 1.0) < 1e-12);
+  // lateral structure is present and evolves
+  const auto& n = s.state().fields[0];
+  const std::size_t nz = static_cast<std::size_t>(s.grid().nz());
+  CHECK(n[10] != n[nz + 10]);
+}

@@ -21,9 +21,11 @@ Params<1, model::Spheres> box(double nu, double T0, double dt) {
   p.Lz = 4.0;
   p.dz = 1.0;
   p.initial = InitialUniform{6.0 * nu / pi, T0, 0.0};
-  p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = dt;  // fixed Δt
+  p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = dt;  // fixed Δt (R)
+  p.muscl.dt_max = dt;  // scheme M: Δt = min(stable step, dt)
   return p;
 }
+using MusclRk2 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
 
 double haff(double T0, double c, double t) {
   const double d = 1.0 + 0.5 * c * std::sqrt(T0) * t;
@@ -62,6 +64,26 @@ TEST_CASE("Haff: nu = 0.1, e = 0.9, constant e (T >= 1 throughout)") {
   // forward Euler is first order: a 10x smaller step gives a ~10x smaller error
   CHECK(err[0] / err[1] > 7.0);
   CHECK(err[0] / err[1] < 13.0);
+}
+
+TEST_CASE("Haff with scheme M (SSP-RK2): second order in time") {
+  const double nu = 0.1, G = nu * chi_ref(nu);
+  const double c = 8.0 / std::sqrt(pi) * (1 - 0.81) * G;
+  double err[2];
+  const double dts[2] = {2e-2, 1e-2};
+  for (int i = 0; i < 2; ++i) {
+    auto p = box(nu, 100.0, dts[i]);
+    p.Lz = 5.0;  // 5 cells
+    MusclRk2 s(p);
+    s.advance_to(5.0);
+    const auto h = s.profile();
+    err[i] = std::abs(h.T[2] / haff(100, c, 5.0) - 1.0);
+    MESSAGE("scheme M, dt = " << dts[i] << ": rel. error T(5) " << err[i]);
+    for (double T : h.T) CHECK(T == doctest::Approx(h.T[2]).epsilon(1e-12));
+  }
+  CHECK(err[1] < 1e-3);
+  CHECK(err[0] / err[1] > 3.0);  // second order: ratio ~4
+  CHECK(err[0] / err[1] < 5.0);
 }
 
 TEST_CASE("Haff: nu = 0.3, e = 0.9") {

@@ -94,6 +94,39 @@ void compare(double Gamma, double dz_reference, int first, int cycles) {
 // Δz = 0.25: Δν 0.026-0.029, Δz̄_max 0.45).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") { compare(56.5, 0.125, 50, 50); }
 
+// physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
+// by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
+// Known failure, kept visible: scheme R's z̄_max moves by 0.29σ (5.67 -> 5.96).
+TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::may_fail()) {
+  auto p = reference_params<1>(8.0, 56.5);
+  const double f = p.shaking->frequency;
+  ReferenceColumn a(p);
+  p.dz = 0.125;
+  ReferenceColumn b(p);
+  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
+  double dnu = 0.0;
+  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
+  MESSAGE("scheme R, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+          << ", max |d nu| (Z <= 40) = " << dnu);
+  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
+  CHECK(dnu < 0.02);
+}
+
+TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
+  auto p = reference_params<1>(8.0, 56.5);
+  const double f = p.shaking->frequency;
+  Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> a(p);
+  p.dz = 0.125;
+  Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> b(p);
+  const Averages x = sample(a, f, 30, 30), y = sample(b, f, 30, 30);
+  double dnu = 0.0;
+  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
+  MESSAGE("scheme M, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+          << ", max |d nu| (Z <= 40) = " << dnu);
+  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
+  CHECK(dnu < 0.02);
+}
+
 // Known failure, kept visible: at Γ = 5.68 the time-averaged ν agrees (0.007) but z̄_max
 // differs by ~1σ (R 4.16, M 5.21 over cycles 50-100), and M gains ~1 % mass through the
 // density floor over 150 cycles. Not resolved (see docs/hydro.md).

@@ -12,7 +12,8 @@
 
 using namespace shaken::hydro;
 
-TEST_CASE("adiabatic sound speed at nu = 0.01, 0.1, 0.3") {
+TEST_CASE_TEMPLATE("adiabatic sound speed at nu = 0.01, 0.1, 0.3", Solv, ReferenceColumn,
+                   Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>) {
   constexpr double pi = std::numbers::pi;
   const double nus[] = {0.01, 0.1, 0.3};
   const double c2[] = {1.805786, 3.599947, 16.114536};
@@ -35,14 +36,16 @@ TEST_CASE("adiabatic sound speed at nu = 0.01, 0.1, 0.3") {
     p.dz = dz;
     p.model.e = 1.0;
     p.initial = InitialTable{z, n, T, {}, false};
-    ReferenceColumn s(p);
+    p.muscl.dt_max = 0.1;  // scheme M: the sound-speed CFL limit sets the step
+    Solv s(p);
     // mode amplitude a(t) = ∫ (n - n̄) cos(kz) dz; zeros are π/ω apart
     auto amplitude = [&] {
       const auto h = s.profile();
       double acc = 0.0;
       for (std::size_t j = 0; j < h.n.size(); ++j) {
-        const double w = (j == 0 || j + 1 == h.n.size()) ? 0.5 : 1.0;
-        acc += w * (h.n[j] - n0) * std::cos(k * j * dz);
+        // trapezoid on wall nodes (R), midpoint on cells (M)
+        const double w = (h.z0 == 0.0 && (j == 0 || j + 1 == h.n.size())) ? 0.5 : 1.0;
+        acc += w * (h.n[j] - n0) * std::cos(k * (h.z0 + j * dz));
       }
       return acc;
     };

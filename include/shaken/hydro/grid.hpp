@@ -111,6 +111,9 @@ struct Diagnostics {
   Event density_floor;     ///< cells raised to the density floor (counted per cell and step)
   double last_mass_correction = 0.0;  ///< M - M_num before the last (R) renormalisation
   double max_abs_mass_correction = 0.0;
+  /// The three limits of the last step's Δt (scheme R: §4.3; scheme M: advective =
+  /// sound-speed CFL limit); +inf when a limit does not apply.
+  double dt_diffusive = 0.0, dt_advective = 0.0, dt_cooling = 0.0;
 };
 
 }  // namespace shaken::hydro

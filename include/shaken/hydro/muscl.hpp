@@ -234,7 +234,7 @@ class MusclEngine {
     if constexpr (D > 1) cell_gradients();
   }
 
-  double stable_dt() const {
+  double stable_dt() {
     const std::size_t N = grid_.size();
     const auto& mc = prm_.muscl;
     double adv = 0.0, diff = 0.0, cool = 0.0;
@@ -252,6 +252,9 @@ class MusclEngine {
     const double dtA = mc.cfl / adv;
     const double dtD = mc.c_diffusive * hmin * hmin / (D * diff);
     const double dtG = mc.c_cooling / cool;
+    diag_.dt_diffusive = dtD;
+    diag_.dt_advective = dtA;
+    diag_.dt_cooling = dtG;
     return std::min({dtA, dtD, dtG, mc.dt_max});
   }
 

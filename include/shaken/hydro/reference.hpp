@@ -128,6 +128,9 @@ class ReferenceEngine {
     const double dtD = rc.c_diffusive * hmin_ * hmin_ / red.diff;
     const double dtA = rc.c_advective * hmin_ / red.umax;
     const double dtG = rc.c_cooling / red.cool;
+    diag_.dt_diffusive = dtD;
+    diag_.dt_advective = dtA;
+    diag_.dt_cooling = dtG;
     const double target = std::max(std::min({dtD, dtA, dtG}), rc.dt_min);
     double dt = st_.dt;
     if (dt > target) dt = target;
