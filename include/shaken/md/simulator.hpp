@@ -247,6 +247,7 @@ class EventDriven {
     for (int i = 0; i < static_cast<int>(ps_.size()); ++i) cells_.insert_at(i, ps_[i].r);
     std::fill(cnt_.begin(), cnt_.end(), 0u);
     queue_.clear();
+    queue_.tune(now_, 0.0);  // empty queue: window origin at now
     seq_ = 0;
     double sum_tau = 0.0;
     std::size_t finite = 0;

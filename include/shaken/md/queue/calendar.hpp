@@ -71,7 +71,17 @@ class Calendar {
     have_cur_ = false;
   }
   /// Hint from the simulator: mean time between pops (e.g. after a rebuild).
-  void tune(double, double) { rebuild(0.0, wanted_buckets()); }
+  /// Called by the simulator right after clear() (empty queue: start the window at `now`,
+  /// so the first events pushed do not all pile into one bucket) and after refilling
+  /// (re-estimate the width from the pending events).
+  void tune(double now, double) {
+    if (size_ == 0) {
+      cur_ = bucket(now);
+      have_cur_ = true;
+      return;
+    }
+    rebuild(0.0, wanted_buckets());
+  }
   double width() const noexcept { return width_; }
   std::size_t buckets() const noexcept { return nb_; }
   std::size_t memory_bytes() const noexcept {
@@ -140,7 +150,11 @@ class Calendar {
     if (min_valid_) return;
     // A crowded bucket means the width is far too large (e.g. before the first tuning):
     // rebuild with a width estimated from the pending events themselves.
-    if (slots_[cur_ & mask_].size() > kCrowded && pops_since_rebuild_ > 64) rebuild(0.0, wanted_buckets());
+    // If a rebuild does not help (many events at one time), wait twice as long each time.
+    if (slots_[cur_ & mask_].size() > kCrowded && pops_since_rebuild_ >= crowd_wait_) {
+      rebuild(0.0, wanted_buckets());
+      crowd_wait_ = slots_[cur_ & mask_].size() > kCrowded ? 2 * crowd_wait_ + 1 : 0;
+    }
     while (slots_[cur_ & mask_].empty()) {
       if (n_ring_ == 0) {  // jump straight to the earliest overflow event
         std::int64_t b = bucket(overflow_.front().t);
@@ -211,7 +225,7 @@ class Calendar {
   std::size_t size_ = 0, n_ring_ = 0;
   std::size_t min_idx_ = 0;
   bool min_valid_ = false;
-  std::size_t pops_ = 0, check_at_ = 1024, pops_since_rebuild_ = 0;
+  std::size_t pops_ = 0, check_at_ = 1024, pops_since_rebuild_ = 0, crowd_wait_ = 0;
   double t_first_ = 0.0;
 };
 
