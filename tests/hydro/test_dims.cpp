@@ -104,12 +104,15 @@ TEST_CASE("SIMD path equals the scalar path (1-D column and 3-D box)") {
   }
 }
 
-TEST_CASE("scheme M: laterally uniform 3-D run equals the 1-D column; mass conserved") {
+TEST_CASE("scheme M: laterally uniform 3-D run equals the 1-D column and conserves mass") {
   using M1 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
   using M3 = Solver<3, model::Spheres, scheme::Muscl, step::SspRk2>;
   auto p1 = uniform_layer_params<1>();
   auto p3 = uniform_layer_params<3>();
   p1.muscl.density_floor = p3.muscl.density_floor = 1e-12;  // floors never act here
+  // the multi-D stable step counts the horizontal sound crossing too: cap both runs at a
+  // common step so that they take identical steps
+  p1.muscl.dt_max = p3.muscl.dt_max = 1e-4;
   M1 s1(p1);
   M3 s3(p3);
   const double m0 = s1.column_mass();

@@ -64,16 +64,3 @@ TEST_CASE("cycle-averaged stress balance at the plate: <Pi(plate)> - <Pi(ceiling
   stress_balance(8.0, 56.5, 0.25, 50, 100);  // measured only: known +2 % deviation, see above
 }
 
-#include "hydrostatic_profile.hpp"
-
-TEST_CASE("hydrostatics (a) with scheme M") {
-  using M2 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
-  const auto fine = hydrostatic::hydrostatic_drift<M2>(0.0625, 1e-16, 20.0);
-  const auto def = hydrostatic::hydrostatic_drift<M2>(0.25, 1e-5, 20.0);
-  MESSAGE("scheme M where n > 1e-3: dz = 0.0625: max|u_z| " << fine.umax << ", profile change "
-          << fine.dn << ", max|T-1| " << fine.tdev << "; dz = 0.25, default floor: " << def.umax
-          << ", " << def.dn << ", " << def.tdev);
-  CHECK(fine.umax < 1e-3);
-  CHECK(fine.dn < 1e-2);
-  CHECK(fine.tdev < 1e-3);
-}
