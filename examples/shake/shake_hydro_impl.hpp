@@ -76,6 +76,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
 
   std::int64_t cycles_done = 0;
   double wall_before = 0.0;
+  // Column-mode check (physics.md §4.7): horizontal r.m.s. of ν relative to the
+  // horizontal mean, maximum over the layer (ν̄ >= 0.05), per sample.
+  double rms_max = 0.0, rms_sum = 0.0;
+  std::uint64_t rms_count = 0;
   if (!o.resume.empty()) {
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
     shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
@@ -93,6 +97,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     st.stress_time = r.get<double>();
     cycles_done = r.get<std::int64_t>();
     wall_before = r.get<double>();
+    rms_max = r.get<double>();
+    rms_sum = r.get<double>();
+    rms_count = r.get<std::uint64_t>();
     rec.load(r);
     solver.restore(st);
   } else {
@@ -112,6 +119,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     w.put(st.stress_time);
     w.put(cycles_done);
     w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    w.put(rms_max);
+    w.put(rms_sum);
+    w.put(rms_count);
     rec.save(w);
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
   };
@@ -146,6 +156,23 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       const auto n_lab = shaken::analysis::to_lab_frame(plate_grid, h.n, h.plate_z, lab_grid);
       const auto T_lab = shaken::analysis::to_lab_frame(plate_grid, h.T, h.plate_z, lab_grid);
       rec.add_sample(next_sample, nu_lab, zmax, h.plate_z);
+      if constexpr (GD > 1) {
+        const int nz = grid.nz();
+        const std::size_t nc = grid.columns();
+        double worst = 0.0;
+        for (int k = 0; k < nz; ++k) {
+          if (!(h.nu[k] >= 0.05)) continue;
+          double var = 0.0;
+          for (std::size_t c = 0; c < nc; ++c) {
+            const double d = solver.engine().n_at(c * static_cast<std::size_t>(nz) + k) - h.n[k];
+            var += d * d;
+          }
+          worst = std::max(worst, std::sqrt(var / static_cast<double>(nc)) / h.n[k]);
+        }
+        rms_max = std::max(rms_max, worst);
+        rms_sum += worst;
+        ++rms_count;
+      }
       rec.add_field(next_sample, "T", T_lab, n_lab);
     }
     advance(t_end);
@@ -196,6 +223,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       {"max_abs_mass_correction", dg.max_abs_mass_correction},
       {"negative_T_steps", dg.negative_T.count},
       {"density_floor_hits", dg.density_floor.count}};
+  if constexpr (GD > 1)
+    m["horizontal_rms_nu"] = {{"definition", "max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n), per sample"},
+                              {"max_over_samples", rms_max},
+                              {"mean_over_samples", rms_count ? rms_sum / static_cast<double>(rms_count) : 0.0}};
   m["summary"] = write_run_tables(dir, prof, rec, s);
   m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_json(dir / "manifest.json", m);

@@ -51,7 +51,11 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   p.sample_start = o.protocol.transient / s.frequency;
   p.sample_interval = 1.0 / (o.protocol.phases * s.frequency);
   p.sample_count = static_cast<std::int64_t>(o.protocol.samples());
-  p.sync_every_cycles = 1;  // deterministic rebuilds: a checkpoint at any cycle boundary resumes bit-identically
+  // Deterministic rebuilds (synchronize()) every k cycles, k·period >= 5 time units: a
+  // checkpoint taken right after one resumes bit-identically, and the rebuild costs little
+  // next to the ~10^4 collisions per time unit of the layer.
+  const int sync_every = static_cast<int>(std::clamp(std::ceil(5.0 * s.frequency), 1.0, 20.0));
+  p.sync_every_cycles = sync_every;
 
   const md::BinGrid bins = md::BinGrid::covering(o.ceiling, o.bin);
   std::vector<double> centres(bins.n);
@@ -186,9 +190,11 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     }
     if (c % 10 == 0) check("during the run");
     bar.update(static_cast<double>(c));
+    // Checkpoints only right after a synchronisation (c a multiple of sync_every).
     const bool stop = stop_requested();
-    if (stop || (c < total && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
-                                  o.checkpoint_seconds)) {
+    if (c % sync_every == 0 && c < total &&
+        (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
+                     o.checkpoint_seconds)) {
       write_checkpoint();
       last_checkpoint = std::chrono::steady_clock::now();
       if (stop) throw Interrupted(dir.string());
@@ -250,6 +256,7 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   m["restitution"] = o.restitution;
   m["queue"] = o.queue;
   m["seed"] = o.seed;
+  m["sync_every_cycles"] = sync_every;
   m["events"] = {{"pair", cnt.pair}, {"plate", cnt.plate}, {"ceiling", cnt.ceiling},
                  {"cell", cnt.cell}, {"sample", cnt.sample}, {"cycle", cnt.cycle},
                  {"stale", cnt.stale}, {"same_time", cnt.same_time}};
