@@ -29,6 +29,7 @@ struct ReproduceOptions {
   int jobs = 2;
   std::uint64_t seed = 1;
   bool md = true, hydro = true, sweeps = true, figures = true;
+  bool analyse_only = false;  ///< no runs: tables, claims and figures from existing folders
 };
 int run_reproduce(const ReproduceOptions& o);
 

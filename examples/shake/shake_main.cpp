@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
   rp_cmd->add_flag("!--no-hydro", rp.hydro, "skip the continuum runs of Figs. 1-2");
   rp_cmd->add_flag("!--no-sweeps", rp.sweeps, "skip the continuum sweeps of Figs. 3-4");
   rp_cmd->add_flag("!--no-figures", rp.figures, "do not draw the figures");
+  rp_cmd->add_flag("--analyse-only", rp.analyse_only,
+                   "run nothing: rebuild tables, claims and figures from the run folders in --out");
 
   try {
     app.parse(argc, argv);

@@ -119,13 +119,13 @@ fs::path sweep_dir(const fs::path& root, double S, double G) {
 struct CaseResult {
   double S, Gamma;
   nlohmann::json md, hydro;
-  shaken::analysis::ProfileDistance distance;
+  shaken::analysis::ProfileDistance distance, distance_above_1;  ///< z >= 0 and z >= 1σ
   bool have_distance = false;
 };
 
-/// MD histogram vs continuum lab-frame profile, time-averaged ν over 0 <= z <= 40.
+/// MD histogram vs continuum lab-frame profile, time-averaged ν over z_lo <= z <= 40.
 shaken::analysis::ProfileDistance md_vs_continuum(const fs::path& md_dir, const fs::path& hy_dir,
-                                                  double bin) {
+                                                  double bin, double z_lo = 0.0) {
   const auto md = shaken::io::read_csv(md_dir / "profile_mean.csv");
   const auto hy = shaken::io::read_csv(hy_dir / "profile_mean.csv");
   shaken::analysis::Histogram h;
@@ -134,7 +134,7 @@ shaken::analysis::ProfileDistance md_vs_continuum(const fs::path& md_dir, const 
   h.values = md.column("nu");
   const auto& z = hy.column("z");
   shaken::analysis::UniformGrid g{z.front(), z[1] - z[0], z.size()};
-  return shaken::analysis::profile_distance(h, g, hy.column("nu"), 0.0, 40.0);
+  return shaken::analysis::profile_distance(h, g, hy.column("nu"), z_lo, 40.0);
 }
 
 std::string fmt(double v, const char* f = "%.3f") {
@@ -185,6 +185,7 @@ int run_reproduce(const ReproduceOptions& o) {
     }
   }
   const auto start = std::chrono::steady_clock::now();
+  if (o.analyse_only) tasks.clear();
   run_tasks(std::move(tasks), o.jobs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -202,7 +203,7 @@ int run_reproduce(const ReproduceOptions& o) {
   nlohmann::json results = nlohmann::json::array();
   std::ostringstream md;
   md << "| S | Γ | f* | z̄_max MD | σ_zmax MD | z̄_max continuum | σ_zmax continuum | "
-        "max abs Δν (z ≤ 40) | mean abs Δν |\n|---|---|---|---|---|---|---|---|---|\n";
+        "max abs Δν (z ≤ 40) | mean abs Δν | max abs Δν (1 ≤ z ≤ 40) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto& c : cases) {
     const fs::path mdd = root / "md" / case_name(c.S, c.Gamma);
     const fs::path hyd = sweep_dir(root, c.S, c.Gamma);
@@ -215,6 +216,7 @@ int run_reproduce(const ReproduceOptions& o) {
     c.hydro = load(hyd);
     if (!c.md.is_null() && !c.hydro.is_null()) {
       c.distance = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5));
+      c.distance_above_1 = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5), 1.0);
       c.have_distance = true;
     }
     auto z = [](const nlohmann::json& m, const char* k) {
@@ -225,13 +227,16 @@ int run_reproduce(const ReproduceOptions& o) {
        << " | " << z(c.md, "zmax_std") << " | " << z(c.hydro, "zmax_mean") << " | "
        << z(c.hydro, "zmax_std") << " | "
        << (c.have_distance ? fmt(c.distance.max_abs) + " (z = " + fmt(c.distance.z_at_max, "%.2f") + ")" : "—")
-       << " | " << (c.have_distance ? fmt(c.distance.mean_abs) : "—") << " |\n";
+       << " | " << (c.have_distance ? fmt(c.distance.mean_abs) : "—") << " | "
+       << (c.have_distance ? fmt(c.distance_above_1.max_abs) : "—") << " |\n";
     nlohmann::json r = {{"S", c.S}, {"Gamma", c.Gamma}, {"fstar", fstar}};
     if (!c.md.is_null()) r["md"] = c.md["summary"];
     if (!c.hydro.is_null()) r["hydro"] = c.hydro["summary"];
     if (c.have_distance)
       r["distance"] = {{"max_abs", c.distance.max_abs}, {"mean_abs", c.distance.mean_abs},
-                       {"z_at_max", c.distance.z_at_max}, {"bins", c.distance.bins}};
+                       {"z_at_max", c.distance.z_at_max}, {"bins", c.distance.bins},
+                       {"max_abs_above_1", c.distance_above_1.max_abs},
+                       {"z_at_max_above_1", c.distance_above_1.z_at_max}};
     results.push_back(r);
   }
   nlohmann::json summary = {{"protocol", o.quick ? "quick" : "full"},
@@ -249,12 +254,14 @@ int run_reproduce(const ReproduceOptions& o) {
   if (o.figures) {
     const std::string cmd = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR +
                             "/scripts/plot_figures.py' '" + root.string() + "'";
-    if (std::system(cmd.c_str()) != 0) {
+    const std::string claims = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR +
+                               "/scripts/claims.py' '" + root.string() + "' > /dev/null";
+    if (std::system(cmd.c_str()) != 0 || std::system(claims.c_str()) != 0) {
       std::fprintf(stderr, "shake: the figure script failed: %s\n", cmd.c_str());
       return 4;
     }
   }
-  std::printf("shake: results in %s (results.md, results.json, figures/)\n", root.c_str());
+  std::printf("shake: results in %s (results.md, results.json, claims.md, figures/)\n", root.c_str());
   return 0;
 }
 
