@@ -96,8 +96,10 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") { compare(56.5, 0
 
 // physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
 // by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
-// Known failure, kept visible: scheme R's z̄_max moves by 0.29σ (5.67 -> 5.96).
-TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::may_fail()) {
+// Known failure, kept visible: scheme R's z̄_max moves by 0.29σ (5.67 -> 5.96). Marked
+// should_fail (not may_fail): the suite turns red when the failure goes away, so the marker
+// cannot outlive the problem.
+TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_fail()) {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;
   ReferenceColumn a(p);
@@ -130,6 +132,6 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
 // Known failure, kept visible: at Γ = 5.68 the time-averaged ν agrees (0.007) but z̄_max
 // differs by ~1σ (R 4.16, M 5.21 over cycles 50-100), and M gains ~1 % mass through the
 // density floor over 150 cycles. Not resolved (see docs/hydro.md).
-TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68" * doctest::may_fail()) {
+TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68" * doctest::should_fail()) {
   compare(5.68, 0.25, 30, 30);
 }
