@@ -169,8 +169,8 @@ def fig4(root, out):
         ax.set_xlabel("Γ")
         ax.set_title("(%s) S = %g (continuum)" % ("a" if S == 8 else "b", S), pad=28)
         ax.grid(alpha=0.3)
-        top = ax.secondary_xaxis("top", functions=(lambda g, S=S: g * runs[0]["fstar"] / runs[0]["Gamma"],
-                                                   lambda f, S=S: f * runs[0]["Gamma"] / runs[0]["fstar"]))
+        ratio = runs[0]["fstar"] / runs[0]["Gamma"]  # f* = ratio Γ at fixed S (bound now, not late)
+        top = ax.secondary_xaxis("top", functions=(lambda g, r=ratio: g * r, lambda f, r=ratio: f / r))
         top.set_xlabel("f*")
     axes[0].set_ylabel("z_max/σ (mean ± std over samples)")
     fig.tight_layout()
