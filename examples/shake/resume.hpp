@@ -19,6 +19,8 @@
 #include <shaken/io/atomic_file.hpp>
 #include <shaken/io/checkpoint.hpp>
 
+#include "options.hpp"
+
 namespace shake {
 
 /// Thrown after a checkpoint was written because a stop signal arrived.
@@ -59,6 +61,24 @@ Options read_run_options(const std::filesystem::path& dir, const std::string& me
   } catch (const nlohmann::json::exception& e) {
     throw shaken::io::IoError("shaken: malformed " + path.string() + ": " + e.what());
   }
+}
+
+/// The options a point runs with: those given, or, with --resume, those the killed run
+/// started with; then the protocol resolved (quick or not) and the common checks.
+template <class Options>
+Options resolve_point_options(const Options& given, const std::string& method) {
+  Options o = given;
+  if (!given.resume.empty()) {
+    o = read_run_options<Options>(given.resume, method);
+    o.resume = o.out = given.resume;
+    o.checkpoint_seconds = given.checkpoint_seconds;
+  }
+  o.shaking();
+  o.protocol = protocol_of(o);
+  o.quick = false;  // resolved: run.json records the protocol actually run
+  o.protocol.validate();
+  shaken::require_range("e", o.e, 0.0, 1.0, shaken::Bounds::open_closed);
+  return o;
 }
 
 }  // namespace shake

@@ -7,17 +7,7 @@
 namespace shake {
 
 nlohmann::json run_hydro(const HydroOptions& given, bool show_progress) {
-  HydroOptions o = given;
-  if (!given.resume.empty()) {  // the options the killed run started with
-    o = read_run_options<HydroOptions>(given.resume, "hydro");
-    o.resume = o.out = given.resume;
-    o.checkpoint_seconds = given.checkpoint_seconds;
-  }
-  o.shaking();
-  o.protocol = protocol_of(o);
-  o.quick = false;  // resolved: run.json records the protocol actually run
-  o.protocol.validate();
-  shaken::require_range("e", o.e, 0.0, 1.0, shaken::Bounds::open_closed);
+  const HydroOptions o = resolve_point_options(given, "hydro");
   shaken::require_range("grid-dim", o.grid_dim, 1, 3, shaken::Bounds::closed);
   if (o.scheme != "R" && o.scheme != "M") throw shaken::InvalidParameter("scheme", o.scheme, "R or M");
   if (o.pressure_factor != "two" && o.pressure_factor != "one_plus_e")

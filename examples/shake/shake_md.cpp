@@ -7,17 +7,7 @@
 namespace shake {
 
 nlohmann::json run_md(const MdOptions& given, bool show_progress) {
-  MdOptions o = given;
-  if (!given.resume.empty()) {  // the options the killed run started with
-    o = read_run_options<MdOptions>(given.resume, "md");
-    o.resume = o.out = given.resume;
-    o.checkpoint_seconds = given.checkpoint_seconds;
-  }
-  o.shaking();
-  o.protocol = protocol_of(o);
-  o.quick = false;  // resolved: run.json records the protocol actually run
-  o.protocol.validate();
-  shaken::require_range("e", o.e, 0.0, 1.0, shaken::Bounds::open_closed);
+  const MdOptions o = resolve_point_options(given, "md");
   shaken::require_range("dim", o.dim, 1, 3, shaken::Bounds::closed);
   if (o.restitution != "velocity" && o.restitution != "constant" && o.restitution != "elastic")
     throw shaken::InvalidParameter("restitution", o.restitution, "velocity, constant or elastic");
