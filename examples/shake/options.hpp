@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -72,6 +74,22 @@ inline nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann:
 inline std::optional<double> opt(const nlohmann::json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
 }
+/// An integer field: a JSON integer that fits `Int`. nlohmann's get<int> would convert 1e20
+/// or -1.5 with undefined behaviour and wrap 4294967299 to 3; those are refused.
+template <class Int>
+void get_integer(const nlohmann::json& j, const char* key, Int& out) {
+  const nlohmann::json& v = j.at(key);
+  if (v.is_number_unsigned() && std::in_range<Int>(v.get<std::uint64_t>())) {
+    out = static_cast<Int>(v.get<std::uint64_t>());
+  } else if (v.is_number_integer() && !v.is_number_unsigned() &&
+             std::in_range<Int>(v.get<std::int64_t>())) {
+    out = static_cast<Int>(v.get<std::int64_t>());
+  } else {
+    throw shaken::InvalidParameter(key, v.dump(),
+                                   "an integer in [" + std::to_string(std::numeric_limits<Int>::min()) +
+                                       ", " + std::to_string(std::numeric_limits<Int>::max()) + "]");
+  }
+}
 }  // namespace detail
 
 inline void to_json(nlohmann::json& j, const PointOptions& o) {
@@ -85,11 +103,11 @@ inline void from_json(const nlohmann::json& j, PointOptions& o) {
   o.fstar = detail::opt(j.at("fstar"));
   j.at("H").get_to(o.H);
   j.at("e").get_to(o.e);
-  j.at("transient").get_to(o.protocol.transient);
-  j.at("cycles").get_to(o.protocol.sampled);
-  j.at("phases").get_to(o.protocol.phases);
+  detail::get_integer(j, "transient", o.protocol.transient);
+  detail::get_integer(j, "cycles", o.protocol.sampled);
+  detail::get_integer(j, "phases", o.protocol.phases);
   j.at("quick").get_to(o.quick);
-  j.at("seed").get_to(o.seed);
+  detail::get_integer(j, "seed", o.seed);
 }
 inline void to_json(nlohmann::json& j, const MdOptions& o) {
   to_json(j, static_cast<const PointOptions&>(o));
@@ -98,7 +116,7 @@ inline void to_json(nlohmann::json& j, const MdOptions& o) {
 }
 inline void from_json(const nlohmann::json& j, MdOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
-  j.at("dim").get_to(o.dim);
+  detail::get_integer(j, "dim", o.dim);
   j.at("Lx").get_to(o.Lx);
   j.at("Ly").get_to(o.Ly);
   j.at("ceiling").get_to(o.ceiling);
@@ -115,7 +133,7 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
-  j.at("grid_dim").get_to(o.grid_dim);
+  detail::get_integer(j, "grid_dim", o.grid_dim);
   j.at("scheme").get_to(o.scheme);
   j.at("Lx").get_to(o.Lx);
   j.at("Ly").get_to(o.Ly);

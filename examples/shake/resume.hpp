@@ -10,6 +10,7 @@
 //  * On SIGINT/SIGTERM the run finishes the current cycle, writes a checkpoint and exits
 //    with status 130 (the conventional 128 + SIGINT) so that a caller can resume it.
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <stdexcept>
@@ -73,11 +74,47 @@ Options resolve_point_options(const Options& given, const std::string& method) {
     o.resume = o.out = given.resume;
     o.checkpoint_seconds = given.checkpoint_seconds;
   }
-  o.shaking();
+  const shaken::Shaking s = o.shaking();
+  // Finite, positive S, Gamma, fstar, H can still give an infinite frequency or a zero
+  // amplitude (e.g. S = 1e-300 with Gamma = 1e300); no run can use those.
+  if (!(std::isfinite(s.frequency) && s.frequency > 0.0 && std::isfinite(s.amplitude) &&
+        s.amplitude > 0.0)) {
+    using F = shaken::InvalidParameter;
+    throw F("S/Gamma/fstar", "(" + F::format(s.S) + ", " + F::format(s.Gamma) + ", " + F::format(s.fstar) + ")",
+            "values giving a finite, non-zero plate frequency and amplitude (here f = " +
+                F::format(s.frequency) + ", A = " + F::format(s.amplitude) + ")");
+  }
   o.protocol = protocol_of(o);
   o.quick = false;  // resolved: run.json records the protocol actually run
   o.protocol.validate();
   shaken::require_range("e", o.e, 0.0, 1.0, shaken::Bounds::open_closed);
+  return o;
+}
+
+/// `shake md` options as run_md uses them: resolve_point_options plus the MD checks.
+inline MdOptions resolve_md_options(const MdOptions& given) {
+  MdOptions o = resolve_point_options(given, "md");
+  shaken::require_range("dim", o.dim, 1, 3, shaken::Bounds::closed);
+  if (o.restitution != "velocity" && o.restitution != "constant" && o.restitution != "elastic")
+    throw shaken::InvalidParameter("restitution", o.restitution, "velocity, constant or elastic");
+  if (o.queue != "calendar" && o.queue != "heap")
+    throw shaken::InvalidParameter("queue", o.queue, "calendar or heap");
+  shaken::require_positive("bin", o.bin);
+  return o;
+}
+
+/// `shake hydro` options as run_hydro uses them: resolve_point_options plus the grid checks.
+inline HydroOptions resolve_hydro_options(const HydroOptions& given) {
+  HydroOptions o = resolve_point_options(given, "hydro");
+  shaken::require_range("grid-dim", o.grid_dim, 1, 3, shaken::Bounds::closed);
+  if (o.scheme != "R" && o.scheme != "M") throw shaken::InvalidParameter("scheme", o.scheme, "R or M");
+  if (o.pressure_factor != "two" && o.pressure_factor != "one_plus_e")
+    throw shaken::InvalidParameter("pressure-factor", o.pressure_factor, "two or one_plus_e");
+  if (o.transport != "reference" && o.transport != "enskog_full")
+    throw shaken::InvalidParameter("transport", o.transport, "reference or enskog_full");
+  shaken::require_positive("dz", o.dz);
+  shaken::require_positive("dx", o.dx);
+  shaken::require_positive("lab_dz", o.lab_dz);
   return o;
 }
 

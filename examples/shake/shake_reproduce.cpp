@@ -93,7 +93,10 @@ std::vector<nlohmann::json> run_sweep(const SweepOptions& o) {
     h.fstar.reset();
     if (!h.S) throw shaken::InvalidParameter("S", "(missing)", "a sweep needs --S");
     const shaken::Shaking s = h.shaking();  // validates
-    const std::string base = o.point.out.empty() ? "out/sweep/S" + std::to_string(int(*h.S)) : o.point.out;
+    // "S%g" as sweep_dir below: int(S) was undefined for S >= 2^31 and merged S = 8.2 and 8.7
+    char sn[40];
+    std::snprintf(sn, sizeof sn, "S%g", *h.S);
+    const std::string base = o.point.out.empty() ? "out/sweep/" + std::string(sn) : o.point.out;
     char g[32];
     std::snprintf(g, sizeof g, "G%g", G);
     h.out = (fs::path(base) / g).string();

@@ -54,6 +54,27 @@ shaken_cli_case(3 "holds a 'hydro' run; resume it with .shake hydro --resume" md
 file(MAKE_DIRECTORY ${_tmp}/bad_json)
 file(WRITE ${_tmp}/bad_json/run.json "{\"method\": \"md\", \"S\": ")
 shaken_cli_case(3 "malformed .*bad_json/run.json" md --resume ${_tmp}/bad_json)
+# Found by fuzz_options (tests/fuzz): shaking parameters that are each fine but give an
+# infinite frequency, and run.json integers that nlohmann's get<int> would convert with
+# undefined behaviour (1e20, -1 for the unsigned seed) or wrap (2^32 + 3 -> 3)
+shaken_cli_case(2 "invalid parameter S/Gamma/fstar = .*allowed values giving a finite, non-zero plate frequency and amplitude"
+                md --S 1e-300 --Gamma 1e300 --out ${_tmp}/a)
+set(_md_json [=[{"method": "md", "S": 8.0, "Gamma": 28.3, "fstar": null, "H": 4.3, "e": 0.9, "transient": 30, "cycles": CYCLES, "phases": 8, "quick": false, "seed": SEED, "dim": DIM, "Lx": 22.0, "Ly": 22.0, "ceiling": 320.0, "bin": 0.5, "restitution": "velocity", "queue": "calendar"}]=])
+foreach(_case "cycles;1e20;1;3;invalid parameter cycles = 1e\\+20: allowed an integer in"
+              "dim;20;1;4294967299;invalid parameter dim = 4294967299: allowed an integer in"
+              "seed;20;-1;3;invalid parameter seed = -1: allowed an integer in \\[0, 18446744073709551615\\]")
+  list(GET _case 0 _name)
+  list(GET _case 1 _cycles)
+  list(GET _case 2 _seed)
+  list(GET _case 3 _dim)
+  list(GET _case 4 _regex)
+  string(REPLACE "CYCLES" "${_cycles}" _j "${_md_json}")
+  string(REPLACE "SEED" "${_seed}" _j "${_j}")
+  string(REPLACE "DIM" "${_dim}" _j "${_j}")
+  file(MAKE_DIRECTORY ${_tmp}/json_${_name})
+  file(WRITE ${_tmp}/json_${_name}/run.json "${_j}")
+  shaken_cli_case(2 "${_regex}" md --resume ${_tmp}/json_${_name})
+endforeach()
 
 # Checkpoint and resume: a real signal to a real process, then --resume; the result
 # tables must be bit-identical to those of an uninterrupted run.

@@ -4,11 +4,15 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   return()
 endif()
-set(SHAKEN_FUZZ_SECONDS 20 CACHE STRING "seconds per harness in the ctest smoke run")
+# A smoke run only (the campaigns of >= 1e6 executions are in docs/robustness.md).
+set(SHAKEN_FUZZ_SECONDS 5 CACHE STRING "seconds per harness in the ctest smoke run")
 function(shaken_add_fuzzer name corpus)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE shaken::shaken shaken_warnings)
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  # -fno-sanitize-recover: a UBSan finding stops the campaign like an ASan one (by default
+  # UBSan only prints and goes on, and a campaign would end "crash-free" regardless).
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined
+                                         -fno-sanitize-recover=all -g -O1)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${corpus})
   add_test(NAME fuzz.${name}
@@ -18,3 +22,10 @@ function(shaken_add_fuzzer name corpus)
 endfunction()
 shaken_add_fuzzer(fuzz_csv csv)
 shaken_add_fuzzer(fuzz_checkpoint checkpoint)
+
+# The shake command line and its resume manifest run.json (headers of examples/shake).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+shaken_add_fuzzer(fuzz_options options)
+target_link_libraries(fuzz_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_options PRIVATE ${PROJECT_SOURCE_DIR}/examples/shake)
