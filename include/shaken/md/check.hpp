@@ -2,16 +2,26 @@
 // Reusable configuration check: no overlapping pair, no particle below the plate or above
 // the ceiling (beyond a tolerance). Independent of the cell list: a sweep over particles
 // sorted along the last axis, with minimum-image distances on periodic axes.
+//
+// Event-time check: the simulator refuses to process an event whose time lies before the
+// current simulation time (beyond event_time_tolerance, relative) or is NaN, and throws
+// EventTimeRegression naming the time, the event kind and the particle(s). Every
+// prediction is at or after the time it is made, so this only fires if the queue order is
+// broken or the state was corrupted (e.g. a restored state inconsistent with its time).
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <cstdio>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "shaken/core/layer.hpp"
 #include "shaken/core/plate.hpp"
+#include "shaken/md/event.hpp"
 #include "shaken/md/trajectory.hpp"
 
 namespace shaken::md {
@@ -78,6 +88,71 @@ template <class Sim>
 ConfigurationReport check_configuration(const Sim& sim) {
   return check_configuration<Sim::dim>(sim.particles(), sim.time(), sim.params().layer,
                                        sim.plate(), sim.gravity(), Sim::periodic_vertical);
+}
+
+// ------------------------------------------------------------ event-time regression
+/// Relative tolerance of the event-time check (round-off only: predictions never go back).
+inline constexpr double event_time_tolerance = 1e-12;
+
+/// True if an event at time t cannot follow the current time `now`: earlier than
+/// now − tol·(1 + |now|), or NaN. Inlined at the simulator's event-pop site.
+inline bool event_time_regressed(double t, double now) noexcept {
+  return !(t >= now - event_time_tolerance * (1.0 + std::abs(now)));
+}
+
+inline const char* event_kind_name(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::pair: return "pair";
+    case EventKind::plate: return "plate";
+    case EventKind::ceiling: return "ceiling";
+    case EventKind::cell: return "cell-crossing";
+    case EventKind::sample: return "sample";
+    case EventKind::cycle: return "cycle";
+  }
+  return "unknown";
+}
+
+/// An event popped with a time before the current simulation time (see above).
+class EventTimeRegression : public std::runtime_error {
+ public:
+  EventTimeRegression(const Event& e, double now)
+      : std::runtime_error(message(e, now)), event_(e), now_(now) {}
+  const Event& event() const noexcept { return event_; }
+  double now() const noexcept { return now_; }
+
+  /// "MD fault: event time regression: pair event of particles 3 and 7 at t = ... is
+  /// 0.25 before the current time t = ... (event queue order broken or state corrupted)"
+  static std::string message(const Event& e, double now) {
+    char who[96];
+    switch (e.kind) {
+      case EventKind::pair: std::snprintf(who, sizeof who, "particles %d and %d", e.i, e.j); break;
+      case EventKind::plate:
+      case EventKind::ceiling: std::snprintf(who, sizeof who, "particle %d", e.i); break;
+      case EventKind::cell:
+        std::snprintf(who, sizeof who, "particle %d (axis %d, %s)", e.i, e.j >> 1,
+                      (e.j & 1) ? "up" : "down");
+        break;
+      case EventKind::sample: std::snprintf(who, sizeof who, "sample %d", e.j); break;
+      case EventKind::cycle: std::snprintf(who, sizeof who, "cycle %d", e.j); break;
+      default: std::snprintf(who, sizeof who, "i = %d, j = %d", e.i, e.j); break;
+    }
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "MD fault: event time regression: %s event of %s at t = %.17g is %.3g before "
+                  "the current time t = %.17g (event queue order broken or state corrupted)",
+                  event_kind_name(e.kind), who, e.t, now - e.t, now);
+    return buf;
+  }
+
+ private:
+  Event event_;
+  double now_;
+};
+
+/// Out of line, so that the event-pop site stays one compare and a cold call.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_event_time_regression(const Event& e,
+                                                                               double now) {
+  throw EventTimeRegression(e, now);
 }
 
 }  // namespace shaken::md

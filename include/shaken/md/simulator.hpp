@@ -25,6 +25,7 @@
 #include "shaken/core/layer.hpp"
 #include "shaken/core/plate.hpp"
 #include "shaken/md/cells.hpp"
+#include "shaken/md/check.hpp"
 #include "shaken/md/collide.hpp"
 #include "shaken/md/event.hpp"
 #include "shaken/md/pour.hpp"
@@ -220,6 +221,7 @@ class EventDriven {
   bool step() {
     if (queue_.empty()) return false;
     const Event e = queue_.pop();
+    if (event_time_regressed(e.t, now_)) [[unlikely]] throw_event_time_regression(e, now_);
     process(e);
     return true;
   }
