@@ -5,6 +5,7 @@ shaken_add_tests(hydro_solver_tests LABEL hydro SOURCES test_solver.cpp)
 shaken_add_tests(hydro_physics_tests LABEL hydro
   SOURCES test_haff.cpp test_hydrostatic.cpp test_sound.cpp)
 shaken_add_tests(hydro_dims_tests LABEL hydro SOURCES test_dims.cpp)
+shaken_add_tests(hydro_stabilisation_tests LABEL hydro SOURCES test_stabilisation.cpp)
 shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation.cpp)
 shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)
 shaken_add_tests(hydro_m_vs_r_tests LABEL validation SOURCES test_m_vs_r.cpp)

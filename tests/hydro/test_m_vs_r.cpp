@@ -89,14 +89,15 @@ void compare(double Gamma, double dz_reference, int first, int cycles) {
 }  // namespace
 
 // On the default grid scheme R itself is not converged at Γ = 56.5: halving Δz moves its
-// z̄_max from 5.67 to 5.96 (physics.md §6.12 asks for < 0.25). M at Δz = 0.25 gives 6.12
-// and is compared with R at Δz = 0.125 (measured: Δν 0.013, Δz̄_max 0.17; against R at
-// Δz = 0.25: Δν 0.026-0.029, Δz̄_max 0.45).
+// z̄_max from 5.77 to 6.04 (physics.md §6.12 asks for < 0.25). M at Δz = 0.25 gives 6.13
+// and is compared with R at Δz = 0.125 (measured: Δν 0.008, Δz̄_max 0.09; before the
+// density dissipation of R: Δν 0.013, Δz̄_max 0.17).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") { compare(56.5, 0.125, 50, 50); }
 
 // physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
 // by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
-// Known failure, kept visible: scheme R's z̄_max moves by 0.29σ (5.67 -> 5.96). Marked
+// Known failure, kept visible: scheme R's z̄_max moves by 0.27σ (5.77 -> 6.04; 0.29σ
+// before the density dissipation), while max |Δν| = 0.018 meets its criterion. Marked
 // should_fail (not may_fail): the suite turns red when the failure goes away, so the marker
 // cannot outlive the problem.
 TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_fail()) {
@@ -129,9 +130,9 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
   CHECK(dnu < 0.02);
 }
 
-// Known failure, kept visible: at Γ = 5.68 the time-averaged ν agrees (0.007) but z̄_max
-// differs by ~1σ (R 4.16, M 5.21 over cycles 50-100), and M gains ~1 % mass through the
-// density floor over 150 cycles. Not resolved (see docs/hydro.md).
+// Known failure, kept visible: at Γ = 5.68 the time-averaged ν agrees (0.008) but z̄_max
+// differs by ~1σ (R 4.15, M 5.21 over cycles 30-60), and M gains 0.7 % mass through the
+// density floor. Not resolved (see docs/hydro.md).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68" * doctest::should_fail()) {
   compare(5.68, 0.25, 30, 30);
 }

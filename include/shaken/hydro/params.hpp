@@ -44,7 +44,20 @@ struct ReferenceControls {
   double dt_min = 1e-5;      ///< lower clamp of the target
   double dt_max = 2e-3;      ///< cap
   double dt_growth = 2.5e-6; ///< additive growth per step
-  double c_diffusive = 1.5;  ///< Δt_D = c Δ²/max(κ/n, λ/n, μ/n)
+  /// Vertical second-order terms: false (default) = [RC]'s wide stencil (the centred
+  /// first difference applied twice, blind to the 2Δz mode); true = compact face fluxes
+  /// c_{k+1/2}(X_{k+1} - X_k)/Δz, which damp the 2Δz mode of u and T (an option: it
+  /// worsens the plate stress balance, see docs/hydro.md).
+  bool compact_vertical_diffusion = false;
+  /// Fourth-difference dissipation of n along z (conservative face fluxes, JST form):
+  /// ∂_t n -= [d_{k+1/2} - d_{k-1/2}]/Δz, d_{k+1/2} = ε₄ λ̄ (n_{k+2} - 3n_{k+1} + 3n_k -
+  /// n_{k-1}), λ = |u_z| + c_s. It removes the 2Δz mode of n that the centred scheme
+  /// cannot see (no pressure feedback). 0 = off ([RC]). See docs/hydro.md.
+  double density_dissipation = 1.0 / 32.0;
+  double c_diffusive = 1.5;  ///< Δt_D = c Δ²/max(κ/n, λ/n, μ/n), wide stencil ([RC])
+  /// Δt_D coefficient with the compact stencil: its 2Δz eigenvalue is 4D/Δz², and D is at
+  /// most (7/3) max(κ/n, λ/n, μ/n) (u_z: (4μ/3 + λ)/n), so forward Euler needs c <= 3/14.
+  double c_diffusive_compact = 0.2;
   double c_advective = 0.02; ///< Δt_A = c Δ/max|u_a|
   double c_cooling = 0.3;    ///< Δt_γ = c/(γ₀ max G√T)
   bool smoothing = true;     ///< low-density smoothing s = exp(-200 n)

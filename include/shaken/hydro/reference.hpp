@@ -58,6 +58,13 @@ class ReferenceEngine {
     src_.assign(N, 0.0);
     for (auto& t : tau_) t.assign(N, 0.0);
     for (auto& q : q_) q.assign(N, 0.0);
+    compact_ = prm.reference.compact_vertical_diffusion;
+    for (auto& c : cz_) c.assign(compact_ ? N : 0, 0.0);
+    kap_.assign(compact_ ? N : 0, 0.0);
+    eps4_ = prm.reference.density_dissipation;
+    lam_.assign(eps4_ > 0.0 ? N : 0, 0.0);
+    if constexpr (D > 1)
+      for (auto& r : rz_) r.assign(compact_ ? N : 0, 0.0);
     tmp1_.assign(N, 0.0);
     tmp2_.assign(N, 0.0);
     s_.assign(N, 0.0);
@@ -125,7 +132,8 @@ class ReferenceEngine {
     // 5. closures, fluxes (pass A) and the time step
     Reductions red = pass_a();
     check_finite(red);
-    const double dtD = rc.c_diffusive * hmin_ * hmin_ / red.diff;
+    const double dtD =
+        (compact_ ? rc.c_diffusive_compact : rc.c_diffusive) * hmin_ * hmin_ / red.diff;
     const double dtA = rc.c_advective * hmin_ / red.umax;
     const double dtG = rc.c_cooling / red.cool;
     diag_.dt_diffusive = dtD;
@@ -146,6 +154,7 @@ class ReferenceEngine {
     accumulate_stress(dt_used);
     // tendencies and the Euler update (pass B)
     pass_b(dt_used, geff);
+    if (eps4_ > 0.0) density_dissipation(dt_used);
     // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
     if (negative) emergency_smoothing();
     // 7. density floor, then the boundary conditions again so that the stored state
@@ -200,6 +209,7 @@ class ReferenceEngine {
   template <class T, int W>
   void node_a(const Column<D>& col, std::size_t k, Red<T>& red) {
     using std::abs;
+    using std::sqrt;
     const std::size_t i = col.base + k;
     const T n = simd::load<T>(st_.fields[Fi::n].data() + i);
     const T t = simd::load<T>(st_.fields[Fi::T].data() + i);
@@ -230,6 +240,22 @@ class ReferenceEngine {
     static_for<D>([&](auto a) {
       simd::store(q_[a].data() + i, -(cl.kappa * d<T, W, a>(st_.fields[Fi::T].data(), col, k)));
     });
+    if (eps4_ > 0.0)
+      simd::store(lam_.data() + i,
+                  abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
+                      sqrt(Model::sound_speed2(n, t, prm_.model)));
+    if (compact_) {
+      // coefficients of the vertical second-order terms, τ_az = c_a ∂_z u_a + r_a:
+      // c_a = μ (a horizontal), c_z = 2μ + λ - 2μ/d; r_a collects the rest (cross terms)
+      simd::store(kap_.data() + i, cl.kappa);
+      static_for<D>([&](auto a) {
+        const T c = a == vz ? two_mu + lam2 : cl.mu;
+        simd::store(cz_[a].data() + i, c);
+        if constexpr (D > 1)
+          simd::store(rz_[a].data() + i,
+                      simd::load<T>(tau_[sym<D>(a, vz)].data() + i) - c * du[a][vz]);
+      });
+    }
     simd::store(p_.data() + i, cl.p);
     simd::store(src_.data() + i, phi - cl.p * div - cl.gamma);
     // time-step reductions (n >= floor > 0 after every step)
@@ -304,16 +330,41 @@ class ReferenceEngine {
     T adv_n = T(0.0), adv_T = T(0.0), div = T(0.0), divq = T(0.0);
     T adv_u[D], divtau[D];
     for (int a = 0; a < D; ++a) adv_u[a] = divtau[a] = T(0.0);
+    const bool compact = W == kInterior && compact_;
     static_for<D>([&](auto b) {
       adv_n = adv_n + u[b] * d<T, W, b>(st_.fields[Fi::n].data(), col, k);
       adv_T = adv_T + u[b] * d<T, W, b>(st_.fields[Fi::T].data(), col, k);
       div = div + d<T, W, b>(st_.fields[Fi::u0 + b].data(), col, k);
-      divq = divq + d<T, W, b>(q_[b].data(), col, k);
+      if (b != vz || !compact) divq = divq + d<T, W, b>(q_[b].data(), col, k);
       static_for<D>([&](auto a) {
         adv_u[a] = adv_u[a] + u[b] * d<T, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
-        divtau[a] = divtau[a] + d<T, W, b>(tau_[sym<D>(a, b)].data(), col, k);
+        if (b != vz || !compact)
+          divtau[a] = divtau[a] + d<T, W, b>(tau_[sym<D>(a, b)].data(), col, k);
       });
     });
+    if constexpr (W == kInterior) {
+      if (compact) {
+        // ∂_z of the vertical fluxes from face values (k ± 1/2): F = c̄ ΔX/Δz + r̄
+        const double hz = 2.0 * c2h_[vz];  // 1/Δz
+        const T hh = T(0.5 * hz * hz), half_h = T(0.5 * hz);
+        const auto flux_div = [&](const double* c, const double* x) {
+          const T cm = simd::load<T>(c + i - 1), c0 = simd::load<T>(c + i),
+                  cp = simd::load<T>(c + i + 1);
+          const T xm = simd::load<T>(x + i - 1), x0 = simd::load<T>(x + i),
+                  xp = simd::load<T>(x + i + 1);
+          return hh * ((c0 + cp) * (xp - x0) - (cm + c0) * (x0 - xm));
+        };
+        divq = divq - flux_div(kap_.data(), st_.fields[Fi::T].data());
+        static_for<D>([&](auto a) {
+          T r = flux_div(cz_[a].data(), st_.fields[Fi::u0 + a].data());
+          if constexpr (D > 1) {
+            const double* rr = rz_[a].data();
+            r = r + half_h * (simd::load<T>(rr + i + 1) - simd::load<T>(rr + i - 1));
+          }
+          divtau[a] = divtau[a] + r;
+        });
+      }
+    }
     const T inv_n = T(1.0) / n;
     const T tdt = T(dt);
     simd::store(next_[Fi::n].data() + i, n - tdt * (adv_n + n * div));
@@ -339,6 +390,33 @@ class ReferenceEngine {
         if constexpr (decltype(vec)::value) node_b<B, decltype(w)::value>(col, k, dt, geff);
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
+    }
+  }
+
+  /// Fourth-difference dissipation of n along z (ReferenceControls::density_dissipation),
+  /// added to the Euler update. Face fluxes d_{k+1/2} for k = 1 ... nz-3; the faces next
+  /// to the walls carry none, so Σ_k n_k (the trapezoid mass; wall nodes untouched) is
+  /// conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz; stable for Δt <= Δz/(8 ε₄ λ).
+  void density_dissipation(double dt) {
+    const int nz = grid_.nz();
+    const double c = dt * eps4_ / grid_.dz();
+    const double* n = st_.fields[Fi::n].data();
+    double* out = next_[Fi::n].data();
+    double* d = tmp1_.data();
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    [[maybe_unused]] const int nt = nthreads();
+    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+    for (std::ptrdiff_t col = 0; col < nc; ++col) {
+      const std::size_t b = cols_[static_cast<std::size_t>(col)].base;
+      const double* x = n + b;
+      const double* l = lam_.data() + b;
+      double* f = d + b;  // f[k]: face k + 1/2
+      f[0] = 0.0;
+      f[nz - 2] = 0.0;
+      for (int k = 1; k < nz - 2; ++k)
+        f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
+      double* o = out + b;
+      for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
     }
   }
 
@@ -592,6 +670,12 @@ class ReferenceEngine {
   Array p_, src_, tmp1_, tmp2_, s_;
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
+  // compact vertical diffusion: coefficients and remainders of the vertical fluxes
+  std::array<Array, D> cz_;
+  std::array<Array, D> rz_;
+  Array kap_, lam_;
+  bool compact_ = false;
+  double eps4_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
   int threads_ = 0;

@@ -226,6 +226,10 @@ class Solver {
     require_range("reference.dt_max", r.dt_max, r.dt_min, 1e3, Bounds::closed);
     require_non_negative("reference.dt_growth", r.dt_growth);
     require_positive("reference.c_diffusive", r.c_diffusive);
+    require_range("reference.density_dissipation", r.density_dissipation, 0.0, 0.25,
+                  Bounds::closed);
+    require_range("reference.c_diffusive_compact", r.c_diffusive_compact, 0.0, 3.0 / 14.0,
+                  Bounds::open_closed);
     require_positive("reference.c_advective", r.c_advective);
     require_positive("reference.c_cooling", r.c_cooling);
     require_positive("reference.density_floor", r.density_floor);

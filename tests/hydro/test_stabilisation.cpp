@@ -1,0 +1,135 @@
+// The two 2Δz-mode controls of scheme R (docs/hydro.md, "The odd-even mode"), each alone,
+// against the exact decay of a 2Δz (odd-even) perturbation of a uniform gas at rest:
+//  * compact vertical diffusion: δT and δu_z decay with the discrete rates
+//    4κ/(c_v n Δz²) and 4(4μ/3 + λ)/(n Δz²); with [RC]'s wide stencil they do not decay;
+//  * the fourth-difference dissipation of n: δn decays at 16 ε₄ c_s/Δz, and the column mass
+//    is conserved to round-off.
+// e = 1 (no cooling), g = 0, fixed Δt, smoothing and mass renormalisation off. For such a
+// mode every centred first difference vanishes, so no other term of the scheme acts on it:
+// the decay factor per step is exactly (1 - rate Δt) up to O(δ²) closure variations.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "shaken/hydro.hpp"
+
+using namespace shaken::hydro;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+constexpr double L = 40.0, dz = 0.25, dt = 1e-4, delta = 1e-4;
+constexpr int nodes = 161;
+
+enum class Perturbed { n, T, uz };
+
+Params<1, model::Spheres> odd_even(Perturbed what, double n0, bool compact, double eps4) {
+  std::vector<double> z, n, T, u;
+  for (int k = 0; k < nodes; ++k) {
+    const double s = (k % 2 == 0 ? 1.0 : -1.0) * delta;
+    z.push_back(k * dz);
+    n.push_back(n0 * (1.0 + (what == Perturbed::n ? s : 0.0)));
+    T.push_back(1.0 + (what == Perturbed::T ? s : 0.0));
+    u.push_back(what == Perturbed::uz ? s : 0.0);
+  }
+  Params<1, model::Spheres> p;
+  p.g = 0.0;
+  p.Lz = L;
+  p.dz = dz;
+  p.model.e = 1.0;
+  p.initial = InitialTable{z, n, T, u, false};
+  p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = dt;
+  p.reference.smoothing = false;
+  p.reference.renormalise_mass = false;
+  p.reference.compact_vertical_diffusion = compact;
+  p.reference.density_dissipation = eps4;
+  return p;
+}
+
+/// Amplitude of the 2Δz mode of field f over the middle of the column (away from the
+/// walls, whose boundary conditions are not of the mode's form).
+double amplitude(const ReferenceColumn& s, Perturbed what, double mean) {
+  const auto h = s.profile();
+  const std::vector<double>& x = what == Perturbed::n ? h.n : (what == Perturbed::T ? h.T : h.uz);
+  double acc = 0.0;
+  int count = 0;
+  for (int k = 60; k <= 100; ++k, ++count) acc += (k % 2 == 0 ? 1.0 : -1.0) * (x[k] - mean);
+  return acc / count;
+}
+
+double decay_after(ReferenceColumn& s, Perturbed what, double mean, int steps) {
+  const double a0 = amplitude(s, what, mean);
+  for (int i = 0; i < steps; ++i) s.step();
+  return amplitude(s, what, mean) / a0;
+}
+}  // namespace
+
+TEST_CASE("compact vertical diffusion damps the 2dz mode of T and u_z at the exact rate") {
+  const double nu = 0.2, n0 = 6.0 * nu / pi;
+  const auto cl = model::Spheres::closures(n0, 1.0, model::Spheres::Params{});
+  const int steps = 200;
+  SUBCASE("temperature") {
+    ReferenceColumn s(odd_even(Perturbed::T, n0, true, 0.0));
+    const double rate = 4.0 * cl.kappa / (1.5 * n0 * dz * dz);
+    const double expect = std::pow(1.0 - rate * dt, steps);
+    const double got = decay_after(s, Perturbed::T, 1.0, steps);
+    MESSAGE("dT decay over " << steps << " steps: " << got << " (exact " << expect << ")");
+    CHECK(expect < 0.5);  // the mode really decays within the test
+    CHECK(got == doctest::Approx(expect).epsilon(1e-6));
+  }
+  SUBCASE("vertical velocity") {
+    ReferenceColumn s(odd_even(Perturbed::uz, n0, true, 0.0));
+    const double rate = 4.0 * (4.0 / 3.0 * cl.mu + cl.lambda) / (n0 * dz * dz);
+    const double expect = std::pow(1.0 - rate * dt, steps);
+    const double got = decay_after(s, Perturbed::uz, 0.0, steps);
+    MESSAGE("du decay over " << steps << " steps: " << got << " (exact " << expect << ")");
+    CHECK(expect < 0.5);
+    CHECK(got == doctest::Approx(expect).epsilon(1e-6));
+  }
+  SUBCASE("the wide stencil of [RC] leaves the mode untouched") {
+    ReferenceColumn s(odd_even(Perturbed::T, n0, false, 0.0));
+    CHECK(decay_after(s, Perturbed::T, 1.0, steps) == doctest::Approx(1.0).epsilon(1e-9));
+    ReferenceColumn u(odd_even(Perturbed::uz, n0, false, 0.0));
+    CHECK(decay_after(u, Perturbed::uz, 0.0, steps) == doctest::Approx(1.0).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("fourth-difference dissipation damps the 2dz mode of n at 16 eps4 c_s/dz, mass exact") {
+  const double nu = 0.1, n0 = 6.0 * nu / pi, eps4 = 1.0 / 32.0;
+  const double cs = std::sqrt(model::Spheres::sound_speed2(n0, 1.0, model::Spheres::Params{}));
+  const int steps = 2000;
+  ReferenceColumn s(odd_even(Perturbed::n, n0, true, eps4));
+  // The first step changes n through the dissipation alone (u = 0 and every centred ∇p
+  // vanish at the step start), so the kernel's mass conservation is seen in isolation.
+  // Later steps move the gas next to the walls, where the non-conservative continuity
+  // equation of scheme R has its own (renormalised) drift.
+  const double m0 = s.column_mass();
+  const double a0 = amplitude(s, Perturbed::n, n0);
+  s.step();
+  const double m1 = s.column_mass();
+  const double rate = 16.0 * eps4 * cs / dz;
+  const double expect = std::pow(1.0 - rate * dt, steps);
+  for (int i = 1; i < steps; ++i) s.step();
+  const double got = amplitude(s, Perturbed::n, n0) / a0;
+  MESSAGE("dn decay over " << steps << " steps: " << got << " (exact " << expect << "), c_s = "
+                            << cs << ", mass change in the first step " << m1 / m0 - 1.0);
+  CHECK(expect < 0.5);
+  CHECK(got == doctest::Approx(expect).epsilon(1e-6));
+  CHECK(std::abs(m1 / m0 - 1.0) < 1e-14);
+  SUBCASE("off: the mode of n stays (no pressure feedback on a collocated grid)") {
+    ReferenceColumn off(odd_even(Perturbed::n, n0, true, 0.0));
+    CHECK(decay_after(off, Perturbed::n, n0, steps) == doctest::Approx(1.0).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("invalid stabilisation controls are refused") {
+  auto p = odd_even(Perturbed::T, 0.3, true, 0.0);
+  p.reference.density_dissipation = -0.1;
+  CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.density_dissipation"),
+                       shaken::InvalidParameter);
+  p.reference.density_dissipation = 0.0;
+  p.reference.c_diffusive_compact = 0.5;
+  CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.c_diffusive_compact"),
+                       shaken::InvalidParameter);
+}
