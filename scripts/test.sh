@@ -2,7 +2,8 @@
 # The test command. Installs the missing Debian packages, then
 #   1. builds the `test` preset (optimised, assertions on) and runs the unit suite,
 #   2. runs the long physics validation (ctest label `validation`),
-#   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign,
+#   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
+#      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
 #   scripts/test.sh           all four (what CI runs; about 23 minutes on 2 cores:
 #                             10 for steps 1-3, 13 for step 4)
