@@ -118,10 +118,14 @@ class CellList {
     return shift;
   }
 
-  /// Calls f(j, shift) for every particle j in the 3^Dim cells around cell c, where shift
-  /// is the periodic image offset to add to j's position.
+  /// First particle of cell `flat` (-1 if empty) and the next one after j in its cell.
+  int head(int flat) const noexcept { return head_[flat]; }
+  int next(int j) const noexcept { return next_[j]; }
+
+  /// Calls f(flat, shift) for every existing cell of the 3^Dim around cell c, where shift
+  /// is the periodic image offset to add to the positions of that cell's particles.
   template <class F>
-  void for_neighbours(const std::array<int, Dim>& c, F&& f) const {
+  void for_neighbour_cells(const std::array<int, Dim>& c, F&& f) const {
     // Per axis: the three neighbouring coordinates (wrapped), their image shifts and
     // whether they exist; then the 3^Dim combinations.
     int idx[Dim][3];
@@ -156,14 +160,14 @@ class CellList {
         shift[a] = sh[a][o];
       }
       if (skip) continue;
-      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+      f(flat, shift);
     }
   }
 
-  /// Like for_neighbours, but only the slab of cells at offset `dir` along `axis` (the
+  /// Like for_neighbour_cells, but only the slab of cells at offset `dir` along `axis` (the
   /// cells that came into range after a move of the centre cell by `dir` along `axis`).
   template <class F>
-  void for_slab(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
+  void for_slab_cells(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
     for (int k = 0; k < n_neighbours; ++k) {
       if (offsets_[k][axis] != dir) continue;
       int flat = 0;
@@ -183,8 +187,25 @@ class CellList {
         flat += x * stride_[a];
       }
       if (skip) continue;
-      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+      f(flat, shift);
     }
+  }
+
+  /// Calls f(j, shift) for every particle j in the 3^Dim cells around cell c, where shift
+  /// is the periodic image offset to add to j's position.
+  template <class F>
+  void for_neighbours(const std::array<int, Dim>& c, F&& f) const {
+    for_neighbour_cells(c, [&](int flat, const Vec<Dim>& shift) {
+      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+    });
+  }
+
+  /// Like for_neighbours, but only the slab of cells at offset `dir` along `axis`.
+  template <class F>
+  void for_slab(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
+    for_slab_cells(c, axis, dir, [&](int flat, const Vec<Dim>& shift) {
+      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+    });
   }
 
  private:

@@ -11,6 +11,7 @@
 // rejected by 32-bit per-particle collision counters, no virtual calls and no
 // allocation per event. See docs/md.md for the design and its invariants.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -387,55 +388,156 @@ class EventDriven {
     std::uint32_t cj;
   };
 
-  void add_candidate(int i, double t, std::int32_t j) {
-    Candidate* c = &cand_[static_cast<std::size_t>(i) * kCand];
-    int n = ncand_[i];
-    if (n == kCand) {
-      if (!(t < c[n - 1].t)) {
-        if (t < dropped_[i]) dropped_[i] = t;
-        return;
-      }
-      if (c[n - 1].t < dropped_[i]) dropped_[i] = c[n - 1].t;
-      --n;
-    }
-    int k = n;
-    while (k > 0 && t < c[k - 1].t) {
-      c[k] = c[k - 1];
-      --k;
-    }
-    c[k] = Candidate{t, j, cnt_[j]};
-    ncand_[i] = static_cast<std::uint8_t>(n + 1);
+  // Scan in two passes: first gather every neighbour's relative position (before its
+  // flight), velocity and flight time into structure-of-arrays scratch (walking the cell
+  // lists), then evaluate all pairs in one loop without data-dependent branches (the
+  // compiler vectorises it), then insert the finite ones in scan order. The arithmetic is
+  // that of pair_time(), operation for operation.
+  static constexpr int kFields = 2 * Dim + 2;  // dr0 (Dim), v (Dim), dt, tau
+  void grow_scratch(std::size_t need) {
+    std::size_t cap = std::max<std::size_t>(64, 2 * scratch_cap_);
+    while (cap < need) cap *= 2;
+    std::vector<double> s(kFields * cap);
+    for (int f = 0; f < kFields; ++f)
+      std::copy_n(scratch_.data() + f * scratch_cap_, scratch_cap_, s.data() + f * cap);
+    scratch_ = std::move(s);
+    scratch_j_.resize(cap);
+    scratch_f_.resize(cap);
+    scratch_cap_ = cap;
   }
 
-  template <class Cells>
-  void scan_pairs(int i, Cells&& for_cells) {
+  template <class CellsOf>
+  void scan_pairs(int i, CellsOf&& for_cells) {
     const ParticleState<Dim>& p = ps_[i];
     const double now = now_, g = g_;
-    for_cells([&](int j, const Vec<Dim>& shift) {
-      if (j == i) return;
-      const ParticleState<Dim>& q = ps_[j];
-      const double dt = now - q.t;
-      Vec<Dim> dr = p.r - q.r - shift - q.v * dt;
-      dr[Dim - 1] += 0.5 * g * dt * dt;
-      Vec<Dim> dv = p.v - q.v;
-      dv[Dim - 1] += g * dt;
-      const double tau = pair_time<Dim>(dr, dv, 1.0);
-      if (tau < never) add_candidate(i, now + tau, j);
+    // Pass 1: indices and image shifts. The first three members of every cell are read
+    // without branches (a cell rarely holds more), so the end of a short list is not a
+    // mispredicted jump; entries past a list's end are written but not counted.
+    std::size_t n = 0, cap = scratch_cap_;
+    std::int32_t* js = scratch_j_.data();
+    std::int32_t* ks = scratch_f_.data();
+    Vec<Dim> shifts[CellList<Dim>::n_neighbours];
+    int ncells = 0;
+    const auto reserve = [&](std::size_t need) {
+      if (need > cap) {
+        grow_scratch(need);
+        cap = scratch_cap_;
+        js = scratch_j_.data();
+        ks = scratch_f_.data();
+      }
+    };
+    for_cells([&](int flat, const Vec<Dim>& shift) {
+      reserve(n + 3);
+      const int k = ncells++;
+      shifts[k] = shift;
+      const int j0 = cells_.head(flat);
+      const int j1 = j0 < 0 ? -1 : cells_.next(j0 < 0 ? 0 : j0);
+      const int j2 = j1 < 0 ? -1 : cells_.next(j1 < 0 ? 0 : j1);
+      js[n] = j0;
+      ks[n] = k;
+      n += j0 >= 0 ? 1 : 0;
+      js[n] = j1;
+      ks[n] = k;
+      n += j1 >= 0 ? 1 : 0;
+      js[n] = j2;
+      ks[n] = k;
+      n += j2 >= 0 ? 1 : 0;
+      if (j2 >= 0) [[unlikely]] {
+        for (int j = cells_.next(j2); j >= 0; j = cells_.next(j)) {
+          reserve(n + 1);
+          js[n] = j;
+          ks[n] = k;
+          ++n;
+        }
+      }
     });
+    // Pass 2: each neighbour's position relative to i (before its flight), velocity and
+    // flight time, in structure-of-arrays scratch.
+    double* buf = scratch_.data();
+    const ParticleState<Dim>* ps = ps_.data();
+    for (std::size_t m = 0; m < n; ++m) {
+      const ParticleState<Dim>& q = ps[js[m]];
+      const Vec<Dim> d0 = p.r - q.r - shifts[ks[m]];
+      for (int a = 0; a < Dim; ++a) {
+        buf[a * cap + m] = d0[a];
+        buf[(Dim + a) * cap + m] = q.v[a];
+      }
+      buf[2 * Dim * cap + m] = now - q.t;
+    }
+    double* taus = buf + (2 * Dim + 1) * cap;
+    const double* dts = buf + 2 * Dim * cap;
+    const Vec<Dim> pv = p.v;
+    for (std::size_t m = 0; m < n; ++m) {
+      const double dt = dts[m];
+      double dr[Dim], dv[Dim];
+      for (int a = 0; a < Dim; ++a) {
+        const double qv = buf[(Dim + a) * cap + m];
+        dr[a] = buf[a * cap + m] - qv * dt;
+        dv[a] = pv[a] - qv;
+      }
+      dr[Dim - 1] += 0.5 * g * dt * dt;
+      dv[Dim - 1] += g * dt;
+      double b = dr[0] * dv[0], c = dr[0] * dr[0], a2 = dv[0] * dv[0];
+      for (int a = 1; a < Dim; ++a) {
+        b += dr[a] * dv[a];
+        c += dr[a] * dr[a];
+        a2 += dv[a] * dv[a];
+      }
+      c -= 1.0;
+      const double disc = b * b - a2 * c;
+      const double root = c / (std::sqrt(disc > 0.0 ? disc : 0.0) - b);
+      const double tau = c <= 0.0 ? 0.0 : root;
+      const bool ok = (b < 0.0) & (disc >= 0.0) & (js[m] != i);
+      taus[m] = ok ? tau : never;
+    }
+    // Compact the finite ones (branch-free), then insert them in scan order with the list
+    // length and the dropped bound held in registers.
+    std::int32_t* fin = scratch_f_.data();  // (pass 1's cell ordinals are no longer needed)
+    std::size_t nf = 0;
+    for (std::size_t m = 0; m < n; ++m) {
+      fin[nf] = static_cast<std::int32_t>(m);
+      nf += taus[m] < never ? 1 : 0;
+    }
+    if (nf == 0) return;
+    Candidate* c = &cand_[static_cast<std::size_t>(i) * kCand];
+    const std::uint32_t* cnt = cnt_.data();
+    int nc = ncand_[i];
+    double dropped = dropped_[i];
+    for (std::size_t k = 0; k < nf; ++k) {
+      const std::size_t m = static_cast<std::size_t>(fin[k]);
+      const double t = now + taus[m];
+      if (nc == kCand) {
+        if (!(t < c[nc - 1].t)) {
+          if (t < dropped) dropped = t;
+          continue;
+        }
+        if (c[nc - 1].t < dropped) dropped = c[nc - 1].t;
+        --nc;
+      }
+      int q = nc;
+      while (q > 0 && t < c[q - 1].t) {
+        c[q] = c[q - 1];
+        --q;
+      }
+      c[q] = Candidate{t, js[m], cnt[js[m]]};
+      ++nc;
+    }
+    ncand_[i] = static_cast<std::uint8_t>(nc);
+    dropped_[i] = dropped;
   }
 
   /// Full prediction of particle i (at time now_): rescans all neighbouring cells.
   double predict(int i) {
     ncand_[i] = 0;
     dropped_[i] = never;
-    scan_pairs(i, [&](auto&& f) { cells_.for_neighbours(cells_.coord(i), f); });
+    scan_pairs(i, [&](auto&& f) { cells_.for_neighbour_cells(cells_.coord(i), f); });
     return schedule(i);
   }
 
   /// Prediction after a cell crossing along axis `axis` in direction `dir`: only the slab
   /// of cells newly in range is scanned; earlier candidates stay valid.
   double predict_crossed(int i, int axis, int dir) {
-    scan_pairs(i, [&](auto&& f) { cells_.for_slab(cells_.coord(i), axis, dir, f); });
+    scan_pairs(i, [&](auto&& f) { cells_.for_slab_cells(cells_.coord(i), axis, dir, f); });
     return schedule(i);
   }
 
@@ -629,6 +731,9 @@ class EventDriven {
   std::vector<Candidate> cand_;
   std::vector<std::uint8_t> ncand_;
   std::vector<double> dropped_;
+  std::vector<double> scratch_;  // scan_pairs: kFields arrays of scratch_cap_ doubles
+  std::vector<std::int32_t> scratch_j_, scratch_f_;
+  std::size_t scratch_cap_ = 0;
   CellList<Dim> cells_;
   Queue queue_{};
   std::uint64_t seq_ = 0;

@@ -6,6 +6,9 @@
 // pop scans the current bucket (a few events) for the exact minimum of (time, sequence),
 // so the order is identical to a heap's. The width re-tunes itself from the observed
 // mean time between pops (rebuild when off by more than 2×), giving O(1) amortised cost.
+// Storage: every bucket is a singly linked list of nodes in one pooled array (free list,
+// most recently freed node reused first, so the hot nodes stay in cache); a bucket costs
+// 8 bytes (head, count) instead of a std::vector of its own.
 
 #include <algorithm>
 #include <bit>
@@ -29,15 +32,21 @@ class Calendar {
 
   const Event& top() {
     find_min();
-    return slots_[cur_ & mask_][min_idx_];
+    top_ = pool_[min_node_].event();
+    return top_;
   }
 
   Event pop() {
     find_min();
-    auto& s = slots_[cur_ & mask_];
-    Event e = s[min_idx_];
-    s[min_idx_] = s.back();
-    s.pop_back();
+    const std::size_t slot = static_cast<std::size_t>(cur_ & mask_);
+    const std::int32_t nd = min_node_;
+    Node& node = pool_[nd];
+    const Event e = node.event();
+    if (min_prev_ < 0) head_[slot] = node.next;
+    else pool_[min_prev_].next = node.next;
+    node.next = free_;
+    free_ = nd;
+    --count_[slot];
     --size_;
     --n_ring_;
     min_valid_ = false;
@@ -60,7 +69,10 @@ class Calendar {
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
   void clear() {
-    for (auto& s : slots_) s.clear();
+    std::fill(head_.begin(), head_.end(), -1);
+    std::fill(count_.begin(), count_.end(), 0u);
+    pool_.clear();
+    free_ = -1;
     overflow_.clear();
     size_ = n_ring_ = 0;
     cur_ = 0;
@@ -85,15 +97,25 @@ class Calendar {
   double width() const noexcept { return width_; }
   std::size_t buckets() const noexcept { return nb_; }
   std::size_t memory_bytes() const noexcept {
-    std::size_t b = slots_.capacity() * sizeof(std::vector<Event>) +
-                    overflow_.capacity() * sizeof(Event);
-    for (const auto& s : slots_) b += s.capacity() * sizeof(Event);
-    return b;
+    return head_.capacity() * 4 + count_.capacity() * 4 + pool_.capacity() * sizeof(Node) +
+           overflow_.capacity() * sizeof(Event);
   }
 
  private:
   static constexpr double kPerBucket = 2.0;     // target pops per bucket
   static constexpr std::size_t kCrowded = 256;  // bucket size that forces a re-tune
+
+  // An event plus the link to the next node of its bucket (40 bytes: the link sits in
+  // what is padding in Event).
+  struct Node {
+    double t;
+    std::uint64_t seq;
+    std::int32_t i, j;
+    std::uint32_t ci, cj;
+    std::int32_t next;
+    EventKind kind;
+    Event event() const noexcept { return Event{t, seq, i, j, ci, cj, kind}; }
+  };
 
   std::size_t wanted_buckets() const {
     return std::bit_ceil(std::max<std::size_t>(1024, 2 * size_));
@@ -106,6 +128,22 @@ class Calendar {
     return static_cast<std::int64_t>(b);
   }
 
+  // Links e at the head of ring slot `slot`; returns its node.
+  std::int32_t link(std::size_t slot, const Event& e) {
+    std::int32_t nd = free_;
+    if (nd >= 0) {
+      free_ = pool_[nd].next;
+    } else {
+      nd = static_cast<std::int32_t>(pool_.size());
+      pool_.emplace_back();
+    }
+    pool_[nd] = Node{e.t, e.seq, e.i, e.j, e.ci, e.cj, head_[slot], e.kind};
+    head_[slot] = nd;
+    ++count_[slot];
+    ++n_ring_;
+    return nd;
+  }
+
   void place(const Event& e) {
     std::int64_t b = bucket(e.t);
     if (!have_cur_) {  // first event after a clear: the window starts here
@@ -115,33 +153,28 @@ class Calendar {
     if (b <= cur_) {
       b = cur_;
       if (min_valid_) {  // keep the cached minimum of the current bucket up to date
-        auto& s = slots_[cur_ & mask_];
-        s.push_back(e);
-        ++n_ring_;
-        if (earlier(e, s[min_idx_])) min_idx_ = s.size() - 1;
+        const std::int32_t nd = link(static_cast<std::size_t>(cur_ & mask_), e);
+        if (min_prev_ < 0) min_prev_ = nd;  // the old minimum was the head: nd precedes it
+        const Node& m = pool_[min_node_];
+        if (e.t < m.t || (e.t == m.t && e.seq < m.seq)) {
+          min_node_ = nd;
+          min_prev_ = -1;
+        }
         return;
       }
     }
-    if (b < cur_ + static_cast<std::int64_t>(nb_)) {
-      slots_[b & mask_].push_back(e);
-      ++n_ring_;
-    } else {
-      overflow_.push_back(e);
-    }
+    if (b < cur_ + static_cast<std::int64_t>(nb_)) link(static_cast<std::size_t>(b & mask_), e);
+    else overflow_.push_back(e);
   }
 
   void refill() {  // move overflow events that fall inside the window [cur_, cur_ + nb)
     const std::int64_t end = cur_ + static_cast<std::int64_t>(nb_);
     std::size_t k = 0;
     for (std::size_t n = 0; n < overflow_.size(); ++n) {
-      const Event& e = overflow_[n];
+      const Event e = overflow_[n];
       const std::int64_t b = bucket(e.t);
-      if (b < end) {
-        slots_[std::max(b, cur_) & mask_].push_back(e);
-        ++n_ring_;
-      } else {
-        overflow_[k++] = e;
-      }
+      if (b < end) link(static_cast<std::size_t>(std::max(b, cur_) & mask_), e);
+      else overflow_[k++] = e;
     }
     overflow_.resize(k);
   }
@@ -151,11 +184,11 @@ class Calendar {
     // A crowded bucket means the width is far too large (e.g. before the first tuning):
     // rebuild with a width estimated from the pending events themselves.
     // If a rebuild does not help (many events at one time), wait twice as long each time.
-    if (slots_[cur_ & mask_].size() > kCrowded && pops_since_rebuild_ >= crowd_wait_) {
+    if (count_[cur_ & mask_] > kCrowded && pops_since_rebuild_ >= crowd_wait_) {
       rebuild(0.0, wanted_buckets());
-      crowd_wait_ = slots_[cur_ & mask_].size() > kCrowded ? 2 * crowd_wait_ + 1 : 0;
+      crowd_wait_ = count_[cur_ & mask_] > kCrowded ? 2 * crowd_wait_ + 1 : 0;
     }
-    while (slots_[cur_ & mask_].empty()) {
+    while (head_[cur_ & mask_] < 0) {
       if (n_ring_ == 0) {  // jump straight to the earliest overflow event
         std::int64_t b = bucket(overflow_.front().t);
         for (const Event& e : overflow_) b = std::min(b, bucket(e.t));
@@ -166,11 +199,20 @@ class Calendar {
       ++cur_;
       if ((cur_ & mask_) == 0) refill();
     }
-    const auto& s = slots_[cur_ & mask_];
-    std::size_t m = 0;
-    for (std::size_t n = 1; n < s.size(); ++n)
-      if (earlier(s[n], s[m])) m = n;
-    min_idx_ = m;
+    std::int32_t m = head_[cur_ & mask_], mprev = -1;
+    double mt = pool_[m].t;
+    std::uint64_t ms = pool_[m].seq;
+    for (std::int32_t nd = pool_[m].next, before = m; nd >= 0; before = nd, nd = pool_[nd].next) {
+      const Node& x = pool_[nd];
+      if (x.t < mt || (x.t == mt && x.seq < ms)) {
+        m = nd;
+        mprev = before;
+        mt = x.t;
+        ms = x.seq;
+      }
+    }
+    min_node_ = m;
+    min_prev_ = mprev;
     min_valid_ = true;
   }
 
@@ -179,13 +221,15 @@ class Calendar {
     inv_width_ = 1.0 / width;
     nb_ = std::bit_ceil(std::max<std::size_t>(buckets, 16));
     mask_ = static_cast<std::int64_t>(nb_ - 1);
-    slots_.assign(nb_, {});
+    head_.assign(nb_, -1);
+    count_.assign(nb_, 0u);
   }
 
   void rebuild(double width, std::size_t buckets) {
     std::vector<Event> all;
     all.reserve(size_);
-    for (auto& s : slots_) all.insert(all.end(), s.begin(), s.end());
+    for (std::size_t b = 0; b < nb_; ++b)
+      for (std::int32_t nd = head_[b]; nd >= 0; nd = pool_[nd].next) all.push_back(pool_[nd].event());
     all.insert(all.end(), overflow_.begin(), overflow_.end());
     const std::size_t keep_pops = pops_;
     const double keep_first = t_first_;
@@ -203,8 +247,11 @@ class Calendar {
     } else {
       width_ = width;
       inv_width_ = 1.0 / width;
-      for (auto& s : slots_) s.clear();
+      std::fill(head_.begin(), head_.end(), -1);
+      std::fill(count_.begin(), count_.end(), 0u);
     }
+    pool_.clear();
+    free_ = -1;
     overflow_.clear();
     size_ = n_ring_ = 0;
     min_valid_ = false;
@@ -215,15 +262,19 @@ class Calendar {
     check_at_ = keep_check;
   }
 
-  std::vector<std::vector<Event>> slots_;
+  std::vector<std::int32_t> head_;    // first node of each ring slot (-1: empty)
+  std::vector<std::uint32_t> count_;  // events in each ring slot
+  std::vector<Node> pool_;            // nodes; free ones chained from free_
+  std::int32_t free_ = -1;
   std::vector<Event> overflow_;
+  Event top_{};
   double width_ = 1.0, inv_width_ = 1.0;
   std::size_t nb_ = 0;
   std::int64_t mask_ = 0;
   std::int64_t cur_ = 0;
   bool have_cur_ = false;
   std::size_t size_ = 0, n_ring_ = 0;
-  std::size_t min_idx_ = 0;
+  std::int32_t min_node_ = -1, min_prev_ = -1;
   bool min_valid_ = false;
   std::size_t pops_ = 0, check_at_ = 1024, pops_since_rebuild_ = 0, crowd_wait_ = 0;
   double t_first_ = 0.0;
