@@ -13,22 +13,26 @@ inline void add_point_options(CLI::App* app, PointOptions& o) {
   app->add_option("--S", o.S, "shaking strength S = Gamma A / sigma");
   app->add_option("--Gamma", o.Gamma, "peak plate acceleration / g");
   app->add_option("--fstar", o.fstar, "dimensionless frequency f sqrt(H/g)");
-  app->add_option("--H", o.H, "poured depth H / sigma (also the length in f*)")->capture_default_str();
+  app->add_option("--H", o.H, "poured depth H / sigma (also the length in f*)")
+      ->capture_default_str();
   app->add_option("--e", o.e, "normal restitution coefficient, in (0, 1]")->capture_default_str();
   app->add_option("--transient", o.protocol.transient, "transient cycles before sampling")
       ->capture_default_str();
   app->add_option("--cycles", o.protocol.sampled, "sampled cycles")->capture_default_str();
   app->add_option("--phases", o.protocol.phases, "samples per cycle")->capture_default_str();
-  app->add_flag("--quick", o.quick, "short protocol: 20 sampled cycles after >= 30 transient cycles and >= 60 time units");
+  app->add_flag(
+      "--quick", o.quick,
+      "short protocol: 20 sampled cycles after >= 30 transient cycles and >= 60 time units");
   app->add_option("--out", o.out, "output folder (default: out/<method>/<case>)");
   app->add_option("--seed", o.seed, "random seed")->capture_default_str();
   app->add_option("--resume", o.resume, "continue the killed run in this folder");
-  app->add_option("--checkpoint-seconds", o.checkpoint_seconds,
-                  "wall seconds between checkpoints")->capture_default_str();
+  app->add_option("--checkpoint-seconds", o.checkpoint_seconds, "wall seconds between checkpoints")
+      ->capture_default_str();
 }
 
 inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
-  c->add_option("--grid-dim", h.grid_dim, "grid dimension 1 (column), 2 or 3")->capture_default_str();
+  c->add_option("--grid-dim", h.grid_dim, "grid dimension 1 (column), 2 or 3")
+      ->capture_default_str();
   c->add_option("--scheme", h.scheme, "R (reference) or M (finite volume)")->capture_default_str();
   c->add_option("--Lx", h.Lx, "box size along x")->capture_default_str();
   c->add_option("--Ly", h.Ly, "box size along y")->capture_default_str();
@@ -41,8 +45,9 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
 }
 
 struct CommandLine {
-  CLI::App app{"shake: vertically oscillated granular layers, event-driven MD and granular "
-               "hydrodynamics (shaken library)"};
+  CLI::App app{
+      "shake: vertically oscillated granular layers, event-driven MD and granular "
+      "hydrodynamics (shaken library)"};
   MdOptions md;
   HydroOptions hy;
   SweepOptions sw;
@@ -87,8 +92,9 @@ struct CommandLine {
     rp_cmd->add_flag("!--no-hydro", rp.hydro, "skip the continuum runs of Figs. 1-2");
     rp_cmd->add_flag("!--no-sweeps", rp.sweeps, "skip the continuum sweeps of Figs. 3-4");
     rp_cmd->add_flag("!--no-figures", rp.figures, "do not draw the figures");
-    rp_cmd->add_flag("--analyse-only", rp.analyse_only,
-                     "run nothing: rebuild tables, claims and figures from the run folders in --out");
+    rp_cmd->add_flag(
+        "--analyse-only", rp.analyse_only,
+        "run nothing: rebuild tables, claims and figures from the run folders in --out");
   }
   CommandLine(const CommandLine&) = delete;
   CommandLine& operator=(const CommandLine&) = delete;

@@ -86,8 +86,9 @@ void get_integer(const nlohmann::json& j, const char* key, Int& out) {
     out = static_cast<Int>(v.get<std::int64_t>());
   } else {
     throw shaken::InvalidParameter(key, v.dump(),
-                                   "an integer in [" + std::to_string(std::numeric_limits<Int>::min()) +
-                                       ", " + std::to_string(std::numeric_limits<Int>::max()) + "]");
+                                   "an integer in [" +
+                                       std::to_string(std::numeric_limits<Int>::min()) + ", " +
+                                       std::to_string(std::numeric_limits<Int>::max()) + "]");
   }
 }
 }  // namespace detail

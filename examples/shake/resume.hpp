@@ -80,7 +80,8 @@ Options resolve_point_options(const Options& given, const std::string& method) {
   if (!(std::isfinite(s.frequency) && s.frequency > 0.0 && std::isfinite(s.amplitude) &&
         s.amplitude > 0.0)) {
     using F = shaken::InvalidParameter;
-    throw F("S/Gamma/fstar", "(" + F::format(s.S) + ", " + F::format(s.Gamma) + ", " + F::format(s.fstar) + ")",
+    throw F("S/Gamma/fstar",
+            "(" + F::format(s.S) + ", " + F::format(s.Gamma) + ", " + F::format(s.fstar) + ")",
             "values giving a finite, non-zero plate frequency and amplitude (here f = " +
                 F::format(s.frequency) + ", A = " + F::format(s.amplitude) + ")");
   }

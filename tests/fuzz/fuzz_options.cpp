@@ -36,7 +36,8 @@ namespace fs = std::filesystem;
 
 const fs::path& work_dir() {
   static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("shaken_fuzz_options." + std::to_string(::getpid()));
+    const fs::path p =
+        fs::temp_directory_path() / ("shaken_fuzz_options." + std::to_string(::getpid()));
     fs::create_directories(p / "in");
     fs::create_directories(p / "again");
     return p;
@@ -71,7 +72,8 @@ void check_accepted(const Options& o, Resolve resolve) {
            nlohmann::json(r).dump());
     fs::remove(again / "run.json");
   } catch (const std::exception& e) {
-    fail(std::string("accepted options fail again: ") + e.what() + "\n  " + nlohmann::json(o).dump());
+    fail(std::string("accepted options fail again: ") + e.what() + "\n  " +
+         nlohmann::json(o).dump());
   }
 }
 
@@ -125,7 +127,8 @@ void fuzz_argv(std::string_view rest) {
       } catch (const shaken::io::IoError&) {
         continue;
       }
-      check_accepted(o, [](const shake::HydroOptions& g) { return shake::resolve_hydro_options(g); });
+      check_accepted(o,
+                     [](const shake::HydroOptions& g) { return shake::resolve_hydro_options(g); });
     }
   }
 }
@@ -157,7 +160,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view rest(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     switch (data[0] % 3) {
-      case 0: fuzz_argv(rest); break;
+      case 0:
+        fuzz_argv(rest);
+        break;
       case 1:
         fuzz_run_json<shake::MdOptions>(
             rest, [](const shake::MdOptions& g) { return shake::resolve_md_options(g); });
@@ -168,7 +173,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
     }
   } catch (const std::exception& e) {
-    fail(std::string("unexpected exception (shake would exit 1 with no clear message): ") + e.what());
+    fail(std::string("unexpected exception (shake would exit 1 with no clear message): ") +
+         e.what());
   }
   return 0;
 }

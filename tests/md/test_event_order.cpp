@@ -7,11 +7,10 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
-#include <string>
-
 #include <shaken/md/check.hpp>
 #include <shaken/md/queue/binary_heap.hpp>
 #include <shaken/md/simulator.hpp>
+#include <string>
 
 #include "test_util.hpp"
 
@@ -142,15 +141,15 @@ TEST_CASE("event-time check: a replayed pair event stops the run with time, kind
   plan = {};
 }
 
-TEST_CASE_TEMPLATE("event-time check: a restored state past its next cycle boundary is refused",
-                   D, SHAKEN_ALL_DIMS) {
+TEST_CASE_TEMPLATE("event-time check: a restored state past its next cycle boundary is refused", D,
+                   SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;
   using Sim = EventDriven<d, restitution::Constant>;
   typename Sim::params_type p;
   std::array<double, d - 1> box{};
   box.fill(6.0);
   p.layer = Layer<d>::with_particles(box, 20.0, 8);
-  p.gravity = 0.0;       // particles at rest without gravity: the only events are cycles
+  p.gravity = 0.0;  // particles at rest without gravity: the only events are cycles
   p.temperature = 0.0;
   p.cycle_period = 1.0;  // cycle k at t = k
   auto s = Sim::initial_state(p);
