@@ -84,9 +84,11 @@ add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro)"
 add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> INT ${_tmp}/resume_md
                  md --S 8 --Gamma 28.3 --transient 30 --cycles 20)
+# TIMEOUT: the hydro case takes 5 s in the test build and 242 s under ASan + UBSan (measured
+# on the shared 2-core machine under load), so the limit leaves room for the sanitizer stage.
 set_tests_properties("cli/resume after SIGTERM is bit-identical (hydro)"
                      "cli/resume after SIGINT is bit-identical (md)"
-                     PROPERTIES LABELS cli TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: bit-identical")
+                     PROPERTIES LABELS cli TIMEOUT 900 PASS_REGULAR_EXPRESSION "resume: bit-identical")
 add_test(NAME "cli/corrupt or mismatched checkpoints are refused"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt.sh $<TARGET_FILE:shake> ${_tmp}/corrupt)
 set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERTIES LABELS cli
