@@ -6,9 +6,11 @@
 // ν on the native grid plus z_p(t_j) (physics.md §5.3); ν and T mapped to the lab grid
 // Z_k = k lab_dz (§5.2) and recorded, T weighted by n (docs/choices.md).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 #include <optional>
 #include <string>
 
@@ -62,7 +64,8 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.threads = 1;
 
   const fs::path dir = o.out.empty() ? fs::path("out/hydro") / case_name(s.S, s.Gamma) : fs::path(o.out);
-  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme;
+  // The payload layout is part of the kind: "/2" = the per-sample horizontal r.m.s. series.
+  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/2";
   const std::string fingerprint = nlohmann::json(o).dump();
 
   Solver solver(p);
@@ -76,10 +79,11 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
 
   std::int64_t cycles_done = 0;
   double wall_before = 0.0;
-  // Column-mode check (physics.md §4.7): horizontal r.m.s. of ν relative to the
-  // horizontal mean, maximum over the layer (ν̄ >= 0.05), per sample.
-  double rms_max = 0.0, rms_sum = 0.0;
-  std::uint64_t rms_count = 0;
+  // Column-mode check (physics.md §4.7), per sample j: rms_max = the largest horizontal
+  // r.m.s. of n relative to the horizontal mean over the layer (heights with ν̄ >= 0.05),
+  // z_rms_max its plate-frame height, rms_layer = Σ_k rms_k / Σ_k n̄_k (the mass-weighted
+  // mean of the relative r.m.s. over the whole column). Written to horizontal_rms.csv.
+  std::vector<double> rms_j, rms_max, rms_z, rms_layer;
   if (!o.resume.empty()) {
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
     shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
@@ -97,9 +101,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     st.stress_time = r.get<double>();
     cycles_done = r.get<std::int64_t>();
     wall_before = r.get<double>();
-    rms_max = r.get<double>();
-    rms_sum = r.get<double>();
-    rms_count = r.get<std::uint64_t>();
+    rms_j = r.get_vector<double>();
+    rms_max = r.get_vector<double>();
+    rms_z = r.get_vector<double>();
+    rms_layer = r.get_vector<double>();
     rec.load(r);
     solver.restore(st);
   } else {
@@ -119,9 +124,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     w.put(st.stress_time);
     w.put(cycles_done);
     w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    w.put(rms_j);
     w.put(rms_max);
-    w.put(rms_sum);
-    w.put(rms_count);
+    w.put(rms_z);
+    w.put(rms_layer);
     rec.save(w);
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
   };
@@ -159,19 +165,25 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       if constexpr (GD > 1) {
         const int nz = grid.nz();
         const std::size_t nc = grid.columns();
-        double worst = 0.0;
+        double worst = 0.0, z_worst = 0.0, rms_total = 0.0, n_total = 0.0;
         for (int k = 0; k < nz; ++k) {
-          if (!(h.nu[k] >= 0.05)) continue;
           double var = 0.0;
           for (std::size_t c = 0; c < nc; ++c) {
             const double d = solver.engine().n_at(c * static_cast<std::size_t>(nz) + k) - h.n[k];
             var += d * d;
           }
-          worst = std::max(worst, std::sqrt(var / static_cast<double>(nc)) / h.n[k]);
+          const double rms = std::sqrt(var / static_cast<double>(nc));
+          rms_total += rms;
+          n_total += h.n[k];
+          if (h.nu[k] >= 0.05 && rms / h.n[k] > worst) {
+            worst = rms / h.n[k];
+            z_worst = plate_grid.z(static_cast<std::size_t>(k));
+          }
         }
-        rms_max = std::max(rms_max, worst);
-        rms_sum += worst;
-        ++rms_count;
+        rms_j.push_back(static_cast<double>(next_sample));
+        rms_max.push_back(worst);
+        rms_z.push_back(z_worst);
+        rms_layer.push_back(n_total > 0.0 ? rms_total / n_total : 0.0);
       }
       rec.add_field(next_sample, "T", T_lab, n_lab);
     }
@@ -223,10 +235,33 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       {"max_abs_mass_correction", dg.max_abs_mass_correction},
       {"negative_T_steps", dg.negative_T.count},
       {"density_floor_hits", dg.density_floor.count}};
-  if constexpr (GD > 1)
-    m["horizontal_rms_nu"] = {{"definition", "max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n), per sample"},
-                              {"max_over_samples", rms_max},
-                              {"mean_over_samples", rms_count ? rms_sum / static_cast<double>(rms_count) : 0.0}};
+  if constexpr (GD > 1) {
+    shaken::io::Table t;
+    std::vector<double> ft;
+    for (double j : rms_j) ft.push_back(o.protocol.transient + j / o.protocol.phases);
+    t.add("j", rms_j);
+    t.add("ft", ft);
+    t.add("rms_max", rms_max);
+    t.add("z_rms_max", rms_z);
+    t.add("rms_layer", rms_layer);
+    shaken::io::write_csv(dir / "horizontal_rms.csv", t);
+    const auto mean = [](const std::vector<double>& v) {
+      return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    };
+    const auto last_cycle_max = [&](const std::vector<double>& v) {
+      const std::size_t n = std::min<std::size_t>(v.size(), static_cast<std::size_t>(o.protocol.phases));
+      return n ? *std::max_element(v.end() - static_cast<std::ptrdiff_t>(n), v.end()) : 0.0;
+    };
+    m["horizontal_rms_nu"] = {
+        {"definition",
+         "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n); rms_layer: sum_k rms_xy(n_k) / "
+         "sum_k mean_xy(n_k); per sample, series in horizontal_rms.csv"},
+        {"max_over_samples", rms_max.empty() ? 0.0 : *std::max_element(rms_max.begin(), rms_max.end())},
+        {"mean_over_samples", mean(rms_max)},
+        {"max_last_cycle", last_cycle_max(rms_max)},
+        {"layer_mean_over_samples", mean(rms_layer)},
+        {"layer_max_last_cycle", last_cycle_max(rms_layer)}};
+  }
   m["summary"] = write_run_tables(dir, prof, rec, s);
   m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_json(dir / "manifest.json", m);

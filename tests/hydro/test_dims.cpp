@@ -104,6 +104,34 @@ TEST_CASE("SIMD path equals the scalar path (1-D column and 3-D box)") {
   }
 }
 
+TEST_CASE("scheme R: two OpenMP threads give the one-thread state bit for bit (3-D, lateral noise)") {
+#if defined(_OPENMP)
+  Params<3, model::Spheres> q;
+  q.shaking = shaken::Shaking::from_S_Gamma(8.0, 2.84, 4.30);
+  q.Lz = 20.0;
+  q.box = {6.0, 8.0};
+  q.threads = 1;
+  Solver<3, model::Spheres, scheme::Reference> one(q);
+  q.threads = 2;
+  Solver<3, model::Spheres, scheme::Reference> two(q);
+  for (int i = 0; i < 300; ++i) {
+    one.step();
+    two.step();
+  }
+  for (int f = 0; f < 5; ++f) {
+    CAPTURE(f);
+    CHECK(one.state().fields[f] == two.state().fields[f]);
+  }
+  CHECK(one.state().dt == two.state().dt);
+  CHECK(one.column_mass() == two.column_mass());
+  CHECK(one.diagnostics().density_floor.count == two.diagnostics().density_floor.count);
+  CHECK(one.diagnostics().density_floor.first_cell == two.diagnostics().density_floor.first_cell);
+  CHECK(one.diagnostics().density_floor.count > 0);  // the floor path was exercised
+#else
+  MESSAGE("built without OpenMP: the threaded path does not exist");
+#endif
+}
+
 TEST_CASE("scheme M: laterally uniform 3-D run equals the 1-D column and conserves mass") {
   using M1 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
   using M3 = Solver<3, model::Spheres, scheme::Muscl, step::SspRk2>;

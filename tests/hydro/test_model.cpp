@@ -1,6 +1,7 @@
 // Closure golden values (physics.md §6.2), limits, sound speed (§6.10), and the SIMD
 // path of the closure kernel against the scalar path.
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -216,5 +217,29 @@ TEST_CASE_TEMPLATE("SIMD closures equal the scalar path", M, model::Spheres, mod
     CHECK(out[3][i] == doctest::Approx(s.kappa).epsilon(1e-13));
     CHECK(out[4][i] == doctest::Approx(s.gamma).epsilon(1e-13));
     CHECK(out[5][i] == doctest::Approx(M::sound_speed2(n[i], t[i], prm)).epsilon(1e-13));
+  }
+}
+
+TEST_CASE_TEMPLATE("closures_and_rates equals closures, sound_speed2 and cooling_rate_bound exactly", M,
+                   model::Spheres, model::Disks, model::IdealGas) {
+  typename M::Params prm;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> un(0.0, 1.3), ut(0.0, 3.0);
+  for (int i = 0; i < 2000; ++i) {
+    // include n = 0, T = 0 and T > gσ (e_T switches off), and negative inputs (clamped)
+    const double n = i % 97 == 0 ? 0.0 : (i % 89 == 0 ? -0.1 : un(rng));
+    const double t = i % 83 == 0 ? 0.0 : (i % 79 == 0 ? -0.2 : ut(rng));
+    const auto ls = closures_and_rates<M>(n, t, prm);
+    const auto c = M::closures(n, t, prm);
+    CAPTURE(n);
+    CAPTURE(t);
+    REQUIRE(ls.cl.p == c.p);
+    REQUIRE(ls.cl.mu == c.mu);
+    REQUIRE(ls.cl.lambda == c.lambda);
+    REQUIRE(ls.cl.kappa == c.kappa);
+    REQUIRE(ls.cl.gamma == c.gamma);
+    REQUIRE(ls.cl.G == c.G);
+    REQUIRE(ls.c2 == M::sound_speed2(n, t, prm));
+    REQUIRE(ls.cool == M::cooling_rate_bound(n, t, prm));
   }
 }

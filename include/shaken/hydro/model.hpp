@@ -35,6 +35,15 @@ struct Closures {
   T G;       ///< ν χ(ν)
 };
 
+/// The closures and the two local rates the time-step control needs, from one evaluation
+/// of χ (the expensive part, a pow): adiabatic c_s² (§6.10) and the cooling bound of Δt_γ.
+template <class T>
+struct LocalState {
+  Closures<T> cl;
+  T c2;    ///< = Model::sound_speed2(n, T), bit for bit
+  T cool;  ///< = Model::cooling_rate_bound(n, T), bit for bit
+};
+
 namespace model {
 
 /// physics.md §3.4 switches.
@@ -123,16 +132,71 @@ struct JenkinsRichman {
 
   template <class T>
   static Closures<T> closures(const T& n_in, const T& temp, const Params& prm) noexcept {
+    return evaluate<T, false>(n_in, temp, prm).cl;
+  }
+  /// closures(), sound_speed2() and cooling_rate_bound() at once, sharing χ.
+  template <class T>
+  static LocalState<T> closures_and_rates(const T& n_in, const T& temp, const Params& prm) noexcept {
+    return evaluate<T, true>(n_in, temp, prm);
+  }
+
+  /// Compressibility Z = p/(nT) = 1 + c G.
+  template <class T>
+  static T compressibility(const T& n, const Params& prm) noexcept {
+    return T(1.0) + T(pressure_coefficient(prm)) * T(volume) * n * chi(T(volume) * n, prm);
+  }
+
+  /// Adiabatic sound speed squared c² = T (Z + n dZ/dn) + T Z²/c_v (§6.10).
+  template <class T>
+  static T sound_speed2(const T& n_in, const T& temp, const Params& prm) noexcept {
+    const T n = simd::vmax(n_in, T(0.0));
+    const T t = simd::vmax(temp, T(0.0));
+    const T nu = T(volume) * n;
+    T nu_dchi;
+    const T ch = chi_and_slope(nu, prm, nu_dchi);
+    return sound_speed2_of(t, nu, ch, nu_dchi, prm);
+  }
+
+  /// γ₀ of the Δt_γ rule (§4.3), with the constant-e restitution: 12(1-e²)/√π (d = 3),
+  /// 4(1-e²)/√π (d = 2).
+  static double gamma0(const Params& prm) noexcept {
+    return (ParticleDim == 3 ? 12.0 : 4.0) * (1.0 - prm.e * prm.e) / sqrtpi;
+  }
+  template <class T>
+  static T cooling_rate_bound(const T& n, const T& temp, const Params& prm) noexcept {
+    using std::sqrt;
+    const T nu = T(volume) * simd::vmax(n, T(0.0));
+    return cooling_bound_of(nu, chi(nu, prm), sqrt(simd::vmax(temp, T(0.0))), prm);
+  }
+
+ private:
+  template <class T>
+  static T sound_speed2_of(const T& t, const T& nu, const T& ch, const T& nu_dchi,
+                           const Params& prm) noexcept {
+    const T c = T(pressure_coefficient(prm));
+    const T Z = T(1.0) + c * nu * ch;
+    const T ndZ = c * nu * (ch + nu_dchi);
+    return t * (Z + ndZ) + t * Z * Z * T(1.0 / cv(prm));
+  }
+  template <class T>
+  static T cooling_bound_of(const T& nu, const T& ch, const T& sqrt_t, const Params& prm) noexcept {
+    return T(gamma0(prm)) * nu * ch * sqrt_t;
+  }
+
+  template <class T, bool Rates>
+  static LocalState<T> evaluate(const T& n_in, const T& temp, const Params& prm) noexcept {
     using std::sqrt;
     const T n = simd::vmax(n_in, T(0.0));
     const T t = simd::vmax(temp, T(0.0));
     const T nu = T(volume) * n;
-    const T ch = chi(nu, prm);
+    T nu_dchi;
+    const T ch = chi_and_slope(nu, prm, nu_dchi);
     const T G = nu * ch;
     const T st = sqrt(t);
     const T nst = n * st;
     const T eT = restitution(t, prm);
-    Closures<T> c;
+    LocalState<T> out;
+    Closures<T>& c = out.cl;
     c.G = G;
     c.p = n * t * (T(1.0) + T(pressure_coefficient(prm)) * G);
     if constexpr (ParticleDim == 3) {
@@ -156,39 +220,13 @@ struct JenkinsRichman {
         c.kappa = c.kappa + T(sqrtpi / 2.0) * st * n_over_G;
       }
     }
-    return c;
-  }
-
-  /// Compressibility Z = p/(nT) = 1 + c G.
-  template <class T>
-  static T compressibility(const T& n, const Params& prm) noexcept {
-    return T(1.0) + T(pressure_coefficient(prm)) * T(volume) * n * chi(T(volume) * n, prm);
-  }
-
-  /// Adiabatic sound speed squared c² = T (Z + n dZ/dn) + T Z²/c_v (§6.10).
-  template <class T>
-  static T sound_speed2(const T& n_in, const T& temp, const Params& prm) noexcept {
-    const T n = simd::vmax(n_in, T(0.0));
-    const T t = simd::vmax(temp, T(0.0));
-    const T nu = T(volume) * n;
-    T nu_dchi;
-    const T ch = chi_and_slope(nu, prm, nu_dchi);
-    const T c = T(pressure_coefficient(prm));
-    const T Z = T(1.0) + c * nu * ch;
-    const T ndZ = c * nu * (ch + nu_dchi);
-    return t * (Z + ndZ) + t * Z * Z * T(1.0 / cv(prm));
-  }
-
-  /// γ₀ of the Δt_γ rule (§4.3), with the constant-e restitution: 12(1-e²)/√π (d = 3),
-  /// 4(1-e²)/√π (d = 2).
-  static double gamma0(const Params& prm) noexcept {
-    return (ParticleDim == 3 ? 12.0 : 4.0) * (1.0 - prm.e * prm.e) / sqrtpi;
-  }
-  template <class T>
-  static T cooling_rate_bound(const T& n, const T& temp, const Params& prm) noexcept {
-    using std::sqrt;
-    const T nu = T(volume) * simd::vmax(n, T(0.0));
-    return T(gamma0(prm)) * nu * chi(nu, prm) * sqrt(simd::vmax(temp, T(0.0)));
+    if constexpr (Rates) {
+      out.c2 = sound_speed2_of(t, nu, ch, nu_dchi, prm);
+      out.cool = cooling_bound_of(nu, ch, st, prm);
+    } else {
+      out.c2 = out.cool = T(0.0);
+    }
+    return out;
   }
 };
 
@@ -226,6 +264,16 @@ struct IdealGas {
 };
 
 }  // namespace model
+
+/// Closures, c_s² and the cooling bound of model M at (n, T): the model's fused
+/// `closures_and_rates` when it has one, otherwise its three functions.
+template <class M, class T>
+LocalState<T> closures_and_rates(const T& n, const T& temp, const typename M::Params& p) noexcept {
+  if constexpr (requires { M::template closures_and_rates<T>(n, temp, p); })
+    return M::template closures_and_rates<T>(n, temp, p);
+  else
+    return {M::closures(n, temp, p), M::sound_speed2(n, temp, p), M::cooling_rate_bound(n, temp, p)};
+}
 
 /// What the solver needs from a model policy.
 template <class M>

@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "shaken/hydro/detail/common.hpp"
 #include "shaken/hydro/grid.hpp"
@@ -213,7 +215,8 @@ class ReferenceEngine {
     const std::size_t i = col.base + k;
     const T n = simd::load<T>(st_.fields[Fi::n].data() + i);
     const T t = simd::load<T>(st_.fields[Fi::T].data() + i);
-    const Closures<T> cl = Model::closures(n, t, prm_.model);
+    const LocalState<T> ls = closures_and_rates<Model>(n, t, prm_.model);
+    const Closures<T>& cl = ls.cl;
     T du[D][D];  // du[a][b] = ∂_b u_a
     static_for<D>([&](auto a) {
       static_for<D>([&](auto b) {
@@ -243,7 +246,7 @@ class ReferenceEngine {
     if (eps4_ > 0.0)
       simd::store(lam_.data() + i,
                   abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
-                      sqrt(Model::sound_speed2(n, t, prm_.model)));
+                      sqrt(ls.c2));
     if (compact_) {
       // coefficients of the vertical second-order terms, τ_az = c_a ∂_z u_a + r_a:
       // c_a = μ (a horizontal), c_z = 2μ + λ - 2μ/d; r_a collects the rest (cross terms)
@@ -261,7 +264,7 @@ class ReferenceEngine {
     // time-step reductions (n >= floor > 0 after every step)
     const T inv_n = T(1.0) / n;
     red.diff = simd::vmax(red.diff, simd::vmax(cl.kappa, simd::vmax(cl.lambda, cl.mu)) * inv_n);
-    red.cool = simd::vmax(red.cool, Model::cooling_rate_bound(n, t, prm_.model));
+    red.cool = simd::vmax(red.cool, ls.cool);
     T probe = n + t;
     for (int a = 0; a < D; ++a) {
       const T u = simd::load<T>(st_.fields[Fi::u0 + a].data() + i);
@@ -438,11 +441,20 @@ class ReferenceEngine {
   }
 
   void smooth_low_density() {
-    const std::size_t N = grid_.size();
-    exp_scaled(st_.fields[Fi::n].data(), -prm_.reference.smoothing_rate, s_.data(), N);
     const int nz = grid_.nz();
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
     [[maybe_unused]] const int nt = nthreads();
+    {  // s = exp(-rate n), in blocks that keep exp_scaled's batch boundaries global
+      const std::size_t N = grid_.size();
+      constexpr std::size_t block = 64 * B::size;
+      const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
+      SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+      for (std::ptrdiff_t j = 0; j < nb; ++j) {
+        const std::size_t b = static_cast<std::size_t>(j) * block;
+        exp_scaled(st_.fields[Fi::n].data() + b, -prm_.reference.smoothing_rate, s_.data() + b,
+                   std::min(block, N - b));
+      }
+    }
     constexpr double third = 1.0 / 3.0;
     for (int f = Fi::u0; f <= Fi::T; ++f) {
       double* x = st_.fields[f].data();
@@ -490,31 +502,57 @@ class ReferenceEngine {
     }
   }
 
-  bool clip_temperature() {
-    double* t = st_.fields[Fi::T].data();
-    bool any = false;
-    for (std::size_t i = 0; i < grid_.size(); ++i)
-      if (t[i] < 0.0) {
-        if (!any && diag_.negative_T.count == 0) {
-          diag_.negative_T.first_time = st_.time;
-          diag_.negative_T.first_cell = i;
+  /// Sets every x[i] < bound to `value` (columns in parallel); returns the number of
+  /// cells reset and the lowest such index (size() if none).
+  std::pair<std::uint64_t, std::size_t> clamp_below(double* x, double bound, double value) const {
+    const std::size_t N = grid_.size();
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    std::uint64_t hits = 0;
+    std::size_t first = N;
+    [[maybe_unused]] const int nt = nthreads();
+    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static) reduction(+ : hits) reduction(min : first))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+      for (std::size_t i = b; i < b + nz; ++i)
+        if (x[i] < bound) {
+          first = std::min(first, i);
+          ++hits;
+          x[i] = value;
         }
-        any = true;
-        t[i] = prm_.reference.temperature_clip;
-      }
-    if (any) ++diag_.negative_T.count;
-    return any;
+    }
+    return {hits, first};
   }
 
+  bool clip_temperature() {
+    const auto [hits, first] =
+        clamp_below(st_.fields[Fi::T].data(), 0.0, prm_.reference.temperature_clip);
+    if (hits == 0) return false;
+    if (diag_.negative_T.count == 0) {
+      diag_.negative_T.first_time = st_.time;
+      diag_.negative_T.first_cell = first;
+    }
+    ++diag_.negative_T.count;
+    return true;
+  }
+
+  /// Mean over columns of the trapezoid integral in z. Per-column sums in parallel, then
+  /// added in column order, so the result does not depend on the thread count.
   double column_integral(const double* x) const {
     const int nz = grid_.nz();
-    double total = 0.0;
-    for (const auto& c : cols_) {
-      const double* xc = x + c.base;
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    std::vector<double> per_column(cols_.size());
+    double* sums = per_column.data();
+    [[maybe_unused]] const int nt = nthreads();
+    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const double* xc = x + cols_[static_cast<std::size_t>(c)].base;
       double s = 0.5 * (xc[0] + xc[nz - 1]);
       for (int k = 1; k < nz - 1; ++k) s += xc[k];
-      total += s;
+      sums[c] = s;
     }
+    double total = 0.0;
+    for (std::ptrdiff_t c = 0; c < nc; ++c) total += sums[c];
     return total * grid_.dz() / static_cast<double>(cols_.size());
   }
 
@@ -553,8 +591,11 @@ class ReferenceEngine {
     const double W = column_integral(w);
     if (!(W > 0.0)) return;
     const double f = deficit / W;
-    const std::size_t N = grid_.size();
-    for (std::size_t i = 0; i < N; ++i) n[i] += f * w[i];
+    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+      for (std::size_t i = b; i < b + nz; ++i) n[i] += f * w[i];
+    }
   }
 
   void apply_bc() {
@@ -590,16 +631,8 @@ class ReferenceEngine {
   }
 
   void apply_density_floor() {
-    double* n = st_.fields[Fi::n].data();
     const double fl = prm_.reference.density_floor;
-    std::uint64_t hits = 0;
-    std::size_t first = 0;
-    for (std::size_t i = 0; i < grid_.size(); ++i)
-      if (n[i] < fl) {
-        if (hits == 0) first = i;
-        ++hits;
-        n[i] = fl;
-      }
+    const auto [hits, first] = clamp_below(st_.fields[Fi::n].data(), fl, fl);
     if (hits) {
       if (diag_.density_floor.count == 0) {
         diag_.density_floor.first_time = st_.time;
