@@ -3,7 +3,10 @@
 // so that a contact can never span more than one cell), periodic wrap along horizontal
 // axes (and the vertical one for bulk boxes), a vertical extent [0, height] from the
 // plate's lowest point to the ceiling. Membership is a doubly linked list per cell
-// (O(1) insert/remove, no allocation per event). Memory: 4 bytes per cell + 16 per particle.
+// (O(1) insert/remove, no allocation per event); each cell also holds a copy of its first
+// `slots` members (-1 padded, refreshed on every insert/remove), so a neighbour scan reads
+// one 16-byte record per cell instead of chasing `next` through the list (a cell rarely has
+// more than four members). Memory: 16 bytes per cell + 16 per particle.
 
 #include <array>
 #include <cmath>
@@ -20,6 +23,9 @@ template <int Dim>
 class CellList {
  public:
   static constexpr int n_neighbours = Dim == 1 ? 3 : (Dim == 2 ? 9 : 27);
+  static constexpr int slots = 4;
+  /// The first `slots` members of a cell in list order (head first), -1 past the end.
+  using Slots = std::array<std::int32_t, slots>;
 
   CellList() = default;
   /// lengths: box per axis (vertical = height); periodic: which axes wrap.
@@ -42,7 +48,7 @@ class CellList {
     }
     if (total > (std::int64_t(1) << 31))
       throw InvalidParameter("cells", std::to_string(total), "at most 2^31 cells");
-    head_.assign(static_cast<std::size_t>(total), -1);
+    first_.assign(static_cast<std::size_t>(total), empty_slots());
     next_.assign(n_particles, -1);
     prev_.assign(n_particles, -1);
     cell_.assign(n_particles, 0);
@@ -61,10 +67,10 @@ class CellList {
   double width(int a) const noexcept { return w_[a]; }
   double length(int a) const noexcept { return len_[a]; }
   bool periodic(int a) const noexcept { return periodic_[a]; }
-  std::size_t n_cells() const noexcept { return head_.size(); }
+  std::size_t n_cells() const noexcept { return first_.size(); }
   const std::array<int, Dim>& coord(int i) const noexcept { return coord_[i]; }
   std::size_t memory_bytes() const noexcept {
-    return head_.capacity() * 4 + next_.capacity() * 4 + prev_.capacity() * 4 +
+    return first_.capacity() * sizeof(Slots) + next_.capacity() * 4 + prev_.capacity() * 4 +
            cell_.capacity() * 4 + coord_.capacity() * sizeof(std::array<int, Dim>);
   }
 
@@ -76,9 +82,7 @@ class CellList {
     return c;
   }
 
-  void clear() {
-    std::fill(head_.begin(), head_.end(), -1);
-  }
+  void clear() { std::fill(first_.begin(), first_.end(), empty_slots()); }
 
   void insert(int i, const std::array<int, Dim>& c) {
     int flat = 0;
@@ -86,9 +90,10 @@ class CellList {
     coord_[i] = c;
     cell_[i] = flat;
     prev_[i] = -1;
-    next_[i] = head_[flat];
+    next_[i] = first_[flat][0];
     if (next_[i] >= 0) prev_[next_[i]] = i;
-    head_[flat] = i;
+    first_[flat][0] = i;
+    refresh(flat);
   }
   void insert_at(int i, const Vec<Dim>& r) {
     std::array<int, Dim> c;
@@ -97,8 +102,9 @@ class CellList {
   }
   void remove(int i) {
     if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-    else head_[cell_[i]] = next_[i];
+    else first_[cell_[i]][0] = next_[i];
     if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    refresh(cell_[i]);
   }
   /// Moves particle i one cell along axis a (dir = ±1). Returns the wrap shift of the
   /// coordinate (−L, 0 or +L) that the caller must add to the position.
@@ -119,8 +125,11 @@ class CellList {
   }
 
   /// First particle of cell `flat` (-1 if empty) and the next one after j in its cell.
-  int head(int flat) const noexcept { return head_[flat]; }
+  int head(int flat) const noexcept { return first_[flat][0]; }
   int next(int j) const noexcept { return next_[j]; }
+  /// The first `slots` members of cell `flat` (list order, -1 padded); the rest follow
+  /// next(first(flat)[slots - 1]).
+  const Slots& first(int flat) const noexcept { return first_[flat]; }
 
   /// Calls f(flat, shift) for every existing cell of the 3^Dim around cell c, where shift
   /// is the periodic image offset to add to the positions of that cell's particles.
@@ -196,7 +205,7 @@ class CellList {
   template <class F>
   void for_neighbours(const std::array<int, Dim>& c, F&& f) const {
     for_neighbour_cells(c, [&](int flat, const Vec<Dim>& shift) {
-      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+      for (int j = first_[flat][0]; j >= 0; j = next_[j]) f(j, shift);
     });
   }
 
@@ -204,16 +213,32 @@ class CellList {
   template <class F>
   void for_slab(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
     for_slab_cells(c, axis, dir, [&](int flat, const Vec<Dim>& shift) {
-      for (int j = head_[flat]; j >= 0; j = next_[j]) f(j, shift);
+      for (int j = first_[flat][0]; j >= 0; j = next_[j]) f(j, shift);
     });
   }
 
  private:
+  static constexpr Slots empty_slots() noexcept {
+    Slots s{};
+    s.fill(-1);
+    return s;
+  }
+  /// Re-reads the first `slots` members of cell `flat` from its list.
+  void refresh(int flat) noexcept {
+    Slots& s = first_[flat];
+    int j = s[0];
+    for (int k = 1; k < slots; ++k) {
+      j = j >= 0 ? next_[j] : -1;
+      s[k] = j;
+    }
+  }
+
   std::array<double, Dim> len_{}, w_{}, inv_w_{};
   std::array<int, Dim> n_{}, stride_{};
   std::array<bool, Dim> periodic_{};
   std::array<std::array<int, Dim>, n_neighbours> offsets_{};
-  std::vector<std::int32_t> head_, next_, prev_, cell_;
+  std::vector<Slots> first_;
+  std::vector<std::int32_t> next_, prev_, cell_;
   std::vector<std::array<int, Dim>> coord_;
 };
 

@@ -410,13 +410,16 @@ class EventDriven {
   void scan_pairs(int i, CellsOf&& for_cells) {
     const ParticleState<Dim>& p = ps_[i];
     const double now = now_, g = g_;
-    // Pass 1: indices and image shifts. The first three members of every cell are read
-    // without branches (a cell rarely holds more), so the end of a short list is not a
-    // mispredicted jump; entries past a list's end are written but not counted.
+    // Pass 1: indices and image shifts. The first CellList::slots members of every cell are
+    // read from its slot record without branches (a cell rarely holds more), so the end of
+    // a short list is neither a mispredicted jump nor a chain of dependent loads; entries
+    // past a list's end are written but not counted.
     std::size_t n = 0, cap = scratch_cap_;
     std::int32_t* js = scratch_j_.data();
     std::int32_t* ks = scratch_f_.data();
-    Vec<Dim> shifts[CellList<Dim>::n_neighbours];
+    // Image shifts per axis and cell ordinal, copied one scalar at a time: a vector copy of
+    // the callee's freshly stored shift is a store-forwarding stall (~20 % of a scan).
+    double shifts[Dim][CellList<Dim>::n_neighbours];
     int ncells = 0;
     const auto reserve = [&](std::size_t need) {
       if (need > cap) {
@@ -427,23 +430,18 @@ class EventDriven {
       }
     };
     for_cells([&](int flat, const Vec<Dim>& shift) {
-      reserve(n + 3);
+      constexpr int S = CellList<Dim>::slots;
+      reserve(n + S);
       const int k = ncells++;
-      shifts[k] = shift;
-      const int j0 = cells_.head(flat);
-      const int j1 = j0 < 0 ? -1 : cells_.next(j0 < 0 ? 0 : j0);
-      const int j2 = j1 < 0 ? -1 : cells_.next(j1 < 0 ? 0 : j1);
-      js[n] = j0;
-      ks[n] = k;
-      n += j0 >= 0 ? 1 : 0;
-      js[n] = j1;
-      ks[n] = k;
-      n += j1 >= 0 ? 1 : 0;
-      js[n] = j2;
-      ks[n] = k;
-      n += j2 >= 0 ? 1 : 0;
-      if (j2 >= 0) [[unlikely]] {
-        for (int j = cells_.next(j2); j >= 0; j = cells_.next(j)) {
+      for (int a = 0; a < Dim; ++a) shifts[a][k] = shift[a];
+      const typename CellList<Dim>::Slots first = cells_.first(flat);
+      for (int s = 0; s < S; ++s) {
+        js[n] = first[s];
+        ks[n] = k;
+        n += first[s] >= 0 ? 1 : 0;
+      }
+      if (first[S - 1] >= 0) [[unlikely]] {
+        for (int j = cells_.next(first[S - 1]); j >= 0; j = cells_.next(j)) {
           reserve(n + 1);
           js[n] = j;
           ks[n] = k;
@@ -457,9 +455,9 @@ class EventDriven {
     const ParticleState<Dim>* ps = ps_.data();
     for (std::size_t m = 0; m < n; ++m) {
       const ParticleState<Dim>& q = ps[js[m]];
-      const Vec<Dim> d0 = p.r - q.r - shifts[ks[m]];
+      const int k = ks[m];
       for (int a = 0; a < Dim; ++a) {
-        buf[a * cap + m] = d0[a];
+        buf[a * cap + m] = p.r[a] - q.r[a] - shifts[a][k];
         buf[(Dim + a) * cap + m] = q.v[a];
       }
       buf[2 * Dim * cap + m] = now - q.t;
