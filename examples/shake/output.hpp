@@ -4,6 +4,8 @@
 //   profile_phase.csv  z, nu_p<k>, T_p<k> for every phase k (f t mod 1 = k/phases)
 //   zmax.csv           j, t, ft, plate_z, z_max for every sample
 //   spectrum.csv       k, f_r, fstar_r, P (physics.md §5.4)
+//   horizontal_rms.csv j, ft, rms_max, z_rms_max, rms_layer (2-D/3-D continuum runs only,
+//                      written by shake_hydro_impl.hpp; physics.md §4.7)
 // Masked values (T where ν < 0.01, heights no sample reached) are empty fields.
 
 #include <cmath>

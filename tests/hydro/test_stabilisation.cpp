@@ -117,10 +117,12 @@ TEST_CASE("fourth-difference dissipation damps the 2dz mode of n at 16 eps4 c_s/
   CHECK(expect < 0.5);
   CHECK(got == doctest::Approx(expect).epsilon(1e-6));
   CHECK(std::abs(m1 / m0 - 1.0) < 1e-14);
-  SUBCASE("off: the mode of n stays (no pressure feedback on a collocated grid)") {
-    ReferenceColumn off(odd_even(Perturbed::n, n0, true, 0.0));
-    CHECK(decay_after(off, Perturbed::n, n0, steps) == doctest::Approx(1.0).epsilon(1e-9));
-  }
+}
+
+TEST_CASE("without the dissipation the 2dz mode of n stays (no pressure feedback on a collocated grid)") {
+  const double nu = 0.1, n0 = 6.0 * nu / pi;
+  ReferenceColumn off(odd_even(Perturbed::n, n0, true, 0.0));
+  CHECK(decay_after(off, Perturbed::n, n0, 2000) == doctest::Approx(1.0).epsilon(1e-9));
 }
 
 TEST_CASE("invalid stabilisation controls are refused") {

@@ -13,7 +13,8 @@
 // One step = two fused passes over the grid:
 //   A: closures p, μ, λ, κ, γ; velocity and temperature gradients; τ_ab, q_a, the energy
 //      source -p∇·u + τ:∇u - γ; time-step reductions.
-//   B: divergences of τ and q, ∇p, advection; forward-Euler update into the second buffer.
+//   B: divergences of τ and q, ∇p, advection; forward-Euler update into the second buffer;
+//      the density dissipation, column by column.
 
 #include <algorithm>
 #include <cmath>
@@ -156,7 +157,6 @@ class ReferenceEngine {
     accumulate_stress(dt_used);
     // tendencies and the Euler update (pass B)
     pass_b(dt_used, geff);
-    if (eps4_ > 0.0) density_dissipation(dt_used);
     // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
     if (negative) emergency_smoothing();
     // 7. density floor, then the boundary conditions again so that the stored state
@@ -383,6 +383,8 @@ class ReferenceEngine {
                 t + tdt * ((src - divq) * inv_n * T(1.0 / cv_) - adv_T));
   }
 
+  /// The tendencies and the Euler update, column by column; the density dissipation of a
+  /// column follows its update while the column is in cache.
   void pass_b(double dt, double geff) {
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
     [[maybe_unused]] const int nt = threads_;
@@ -393,34 +395,27 @@ class ReferenceEngine {
         if constexpr (decltype(vec)::value) node_b<B, decltype(w)::value>(col, k, dt, geff);
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
+      if (eps4_ > 0.0) density_dissipation(col.base, dt);
     }
   }
 
-  /// Fourth-difference dissipation of n along z (ReferenceControls::density_dissipation),
-  /// added to the Euler update. Face fluxes d_{k+1/2} for k = 1 ... nz-3; the faces next
-  /// to the walls carry none, so Σ_k n_k (the trapezoid mass; wall nodes untouched) is
-  /// conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz; stable for Δt <= Δz/(8 ε₄ λ).
-  void density_dissipation(double dt) {
+  /// Fourth-difference dissipation of n along z (ReferenceControls::density_dissipation) in
+  /// the column at `base`, added to its Euler update. Face fluxes d_{k+1/2} for
+  /// k = 1 ... nz-3; the faces next to the walls carry none, so Σ_k n_k (the trapezoid
+  /// mass; wall nodes untouched) is conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz;
+  /// stable for Δt <= Δz/(8 ε₄ λ).
+  void density_dissipation(std::size_t base, double dt) {
     const int nz = grid_.nz();
     const double c = dt * eps4_ / grid_.dz();
-    const double* n = st_.fields[Fi::n].data();
-    double* out = next_[Fi::n].data();
-    double* d = tmp1_.data();
-    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-    [[maybe_unused]] const int nt = nthreads();
-    SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
-    for (std::ptrdiff_t col = 0; col < nc; ++col) {
-      const std::size_t b = cols_[static_cast<std::size_t>(col)].base;
-      const double* x = n + b;
-      const double* l = lam_.data() + b;
-      double* f = d + b;  // f[k]: face k + 1/2
-      f[0] = 0.0;
-      f[nz - 2] = 0.0;
-      for (int k = 1; k < nz - 2; ++k)
-        f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
-      double* o = out + b;
-      for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
-    }
+    const double* x = st_.fields[Fi::n].data() + base;
+    const double* l = lam_.data() + base;
+    double* f = tmp1_.data() + base;  // f[k]: face k + 1/2
+    f[0] = 0.0;
+    f[nz - 2] = 0.0;
+    for (int k = 1; k < nz - 2; ++k)
+      f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
+    double* o = next_[Fi::n].data() + base;
+    for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
   }
 
   // ------------------------------------------------------------ stabilisation
@@ -440,30 +435,29 @@ class ReferenceEngine {
     for (; i < N; ++i) out[i] = std::exp(c * x[i]);
   }
 
+  /// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
+  /// three-point filter along z, then y and x (periodic). One parallel region; every
+  /// `omp for` ends in a barrier, so each stage sees the previous one complete.
   void smooth_low_density() {
     const int nz = grid_.nz();
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    const std::size_t N = grid_.size();
+    constexpr std::size_t block = 64 * B::size;  // keeps exp_scaled's batch boundaries global
+    const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
+    constexpr double third = 1.0 / 3.0;
+    const double* s = s_.data();
+    double* t1 = tmp1_.data();
+    double* t2 = tmp2_.data();
     [[maybe_unused]] const int nt = nthreads();
-    {  // s = exp(-rate n), in blocks that keep exp_scaled's batch boundaries global
-      const std::size_t N = grid_.size();
-      constexpr std::size_t block = 64 * B::size;
-      const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
-      SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+    SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
+      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
       for (std::ptrdiff_t j = 0; j < nb; ++j) {
         const std::size_t b = static_cast<std::size_t>(j) * block;
         exp_scaled(st_.fields[Fi::n].data() + b, -prm_.reference.smoothing_rate, s_.data() + b,
                    std::min(block, N - b));
       }
-    }
-    constexpr double third = 1.0 / 3.0;
-    for (int f = Fi::u0; f <= Fi::T; ++f) {
-      double* x = st_.fields[f].data();
-      double* t1 = tmp1_.data();
-      double* t2 = tmp2_.data();
-      const double* s = s_.data();
-      SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
-        // along z, then along y and along x (periodic); the last filter is fused with
-        // the blend X <- X + s (X̄ - X)
+      for (int f = Fi::u0; f <= Fi::T; ++f) {
+        double* x = st_.fields[f].data();
         SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
         for (std::ptrdiff_t c = 0; c < nc; ++c) {
           const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
