@@ -8,9 +8,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numeric>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -165,7 +166,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       if constexpr (GD > 1) {
         const int nz = grid.nz();
         const std::size_t nc = grid.columns();
-        double worst = 0.0, z_worst = 0.0, rms_total = 0.0, n_total = 0.0;
+        // NaN (an empty CSV cell) when no height has ν̄ >= 0.05 (a fully expanded layer)
+        double worst = std::numeric_limits<double>::quiet_NaN(), z_worst = worst;
+        double rms_total = 0.0, n_total = 0.0;
         for (int k = 0; k < nz; ++k) {
           double var = 0.0;
           for (std::size_t c = 0; c < nc; ++c) {
@@ -175,7 +178,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
           const double rms = std::sqrt(var / static_cast<double>(nc));
           rms_total += rms;
           n_total += h.n[k];
-          if (h.nu[k] >= 0.05 && rms / h.n[k] > worst) {
+          if (h.nu[k] >= 0.05 && !(rms / h.n[k] <= worst)) {
             worst = rms / h.n[k];
             z_worst = plate_grid.z(static_cast<std::size_t>(k));
           }
@@ -245,22 +248,32 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     t.add("z_rms_max", rms_z);
     t.add("rms_layer", rms_layer);
     shaken::io::write_csv(dir / "horizontal_rms.csv", t);
-    const auto mean = [](const std::vector<double>& v) {
-      return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    // statistics over the samples that have a value (NaN entries skipped; null in the
+    // manifest when there is none)
+    const auto stat = [](auto first, auto last, bool want_max) -> nlohmann::json {
+      double acc = 0.0;
+      std::size_t n = 0;
+      for (auto it = first; it != last; ++it) {
+        if (std::isnan(*it)) continue;
+        acc = want_max ? (n ? std::max(acc, *it) : *it) : acc + *it;
+        ++n;
+      }
+      if (n == 0) return nullptr;
+      return want_max ? acc : acc / static_cast<double>(n);
     };
-    const auto last_cycle_max = [&](const std::vector<double>& v) {
+    const auto last_cycle = [&](const std::vector<double>& v) {
       const std::size_t n = std::min<std::size_t>(v.size(), static_cast<std::size_t>(o.protocol.phases));
-      return n ? *std::max_element(v.end() - static_cast<std::ptrdiff_t>(n), v.end()) : 0.0;
+      return stat(v.end() - static_cast<std::ptrdiff_t>(n), v.end(), true);
     };
     m["horizontal_rms_nu"] = {
         {"definition",
-         "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n); rms_layer: sum_k rms_xy(n_k) / "
+         "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k rms_xy(n_k) / "
          "sum_k mean_xy(n_k); per sample, series in horizontal_rms.csv"},
-        {"max_over_samples", rms_max.empty() ? 0.0 : *std::max_element(rms_max.begin(), rms_max.end())},
-        {"mean_over_samples", mean(rms_max)},
-        {"max_last_cycle", last_cycle_max(rms_max)},
-        {"layer_mean_over_samples", mean(rms_layer)},
-        {"layer_max_last_cycle", last_cycle_max(rms_layer)}};
+        {"max_over_samples", stat(rms_max.begin(), rms_max.end(), true)},
+        {"mean_over_samples", stat(rms_max.begin(), rms_max.end(), false)},
+        {"max_last_cycle", last_cycle(rms_max)},
+        {"layer_mean_over_samples", stat(rms_layer.begin(), rms_layer.end(), false)},
+        {"layer_max_last_cycle", last_cycle(rms_layer)}};
   }
   m["summary"] = write_run_tables(dir, prof, rec, s);
   m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

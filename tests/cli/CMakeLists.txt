@@ -81,12 +81,16 @@ endforeach()
 add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro
                  hydro --S 8 --Gamma 56.5 --transient 30 --cycles 20)
+add_test(NAME "cli/resume after SIGTERM is bit-identical (3-D hydro, horizontal r.m.s. series)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro3
+                 hydro --grid-dim 3 --S 8 --Gamma 2.84 --Lx 6 --Ly 6 --Lz 20 --transient 2 --cycles 3)
 add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> INT ${_tmp}/resume_md
                  md --S 8 --Gamma 28.3 --transient 30 --cycles 20)
 # TIMEOUT: the hydro case takes 5 s in the test build and 242 s under ASan + UBSan (measured
 # on the shared 2-core machine under load), so the limit leaves room for the sanitizer stage.
 set_tests_properties("cli/resume after SIGTERM is bit-identical (hydro)"
+                     "cli/resume after SIGTERM is bit-identical (3-D hydro, horizontal r.m.s. series)"
                      "cli/resume after SIGINT is bit-identical (md)"
                      PROPERTIES LABELS cli TIMEOUT 900 PASS_REGULAR_EXPRESSION "resume: bit-identical")
 add_test(NAME "cli/corrupt or mismatched checkpoints are refused"

@@ -22,5 +22,10 @@ if [ -f "$work/cut/manifest.json" ]; then echo "the run finished before the sign
 for f in profile_mean profile_phase zmax spectrum; do
   cmp "$work/ref/$f.csv" "$work/cut/$f.csv" || { echo "$f.csv differs after resume"; exit 1; }
 done
+if [ -f "$work/ref/horizontal_rms.csv" ]; then  # 2-D/3-D continuum runs
+  cmp "$work/ref/horizontal_rms.csv" "$work/cut/horizontal_rms.csv" ||
+    { echo "horizontal_rms.csv differs after resume"; exit 1; }
+  [ "$(wc -l < "$work/ref/horizontal_rms.csv")" -gt 1 ] || { echo "horizontal_rms.csv is empty"; exit 1; }
+fi
 [ ! -f "$work/cut/checkpoint.bin" ] || { echo "checkpoint left behind after completion"; exit 1; }
 echo "resume: bit-identical tables after $sig"
