@@ -11,7 +11,14 @@
 // density floor is not hit; floor additions are counted in the diagnostics).
 //
 // The engine works dimension by dimension on lines: each line along axis a is copied into
-// a buffer with two ghost cells per side (periodic horizontally, mirror vertically).
+// a buffer with two ghost cells per side (periodic horizontally, mirror vertically), and
+// the face fluxes of the line are computed on xsimd batches of consecutive faces (scalar
+// tail); the per-cell pass (primitives, closures, sound speed) runs on batches of cells.
+// scheme::MusclScalar runs the same kernels on double only.
+//
+// Density floor: raising a cell to the floor adds mass; by default the same amount is
+// taken back from the dense cells of the same column in the same stage, so the column
+// mass is conserved to round-off even where the floor acts (see apply_floors).
 
 #include <algorithm>
 #include <array>
@@ -25,6 +32,7 @@
 #include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
+#include "shaken/hydro/simd.hpp"
 #include "shaken/hydro/step.hpp"
 
 namespace shaken::hydro {
@@ -32,26 +40,39 @@ namespace shaken::hydro {
 
 namespace detail {
 
-inline double limited_slope(Limiter l, double a, double b) noexcept {
-  if (a * b <= 0.0) return 0.0;
-  const double s = a > 0.0 ? 1.0 : -1.0;
-  const double aa = std::abs(a), ab = std::abs(b);
+/// Limited slope from the one-sided differences a (left) and b (right), on double or an
+/// xsimd batch; branch-free (0 where a b <= 0).
+template <class T>
+inline T limited_slope(Limiter l, const T& a, const T& b) noexcept {
+  using std::abs;
+  const auto pos = a * b > T(0.0);
+  const T aa = abs(a), ab = abs(b);
+  T m;
   switch (l) {
     case Limiter::minmod:
-      return s * std::min(aa, ab);
+      m = simd::vmin(aa, ab);
+      break;
     case Limiter::van_leer:
-      return 2.0 * a * b / (a + b);
+      // 2ab/(a+b) has the sign of a where ab > 0; written as |.| to share the sign step
+      return simd::select(pos, T(2.0) * a * b / simd::select(pos, a + b, T(1.0)), T(0.0));
     case Limiter::monotonized_central:
     default:
-      return s * std::min({2.0 * aa, 2.0 * ab, 0.5 * (aa + ab)});
+      m = simd::vmin(simd::vmin(T(2.0) * aa, T(2.0) * ab), T(0.5) * (aa + ab));
+      break;
   }
+  return simd::select(pos, simd::select(a > T(0.0), m, -m), T(0.0));
 }
 
-template <int D, class Model, class Stepper>
+/// Scheme M engine. Simd = true runs the per-cell primitives/closures and the face-flux
+/// kernel (reconstruction, limiter, HLL/Rusanov, viscous and heat fluxes) on
+/// xsimd::batch<double, Arch> along each line, with double for the tails; Simd = false runs
+/// the same kernels on double only (the scalar path for checking).
+template <int D, class Model, class Stepper, bool Simd = true, class Arch = xsimd::default_arch>
 class MusclEngine {
  public:
   using Fi = FieldIndex<D>;
   using P = Params<D, Model>;
+  using B = xsimd::batch<double, Arch>;
   static constexpr int nf = D + 2;
   static constexpr int vz = D - 1;
   static constexpr bool native_nodes_on_walls = false;
@@ -73,6 +94,7 @@ class MusclEngine {
     lam_.assign(N, 0.0);
     kap_.assign(N, 0.0);
     gam_.assign(N, 0.0);
+    c_.assign(N, 0.0);
     if constexpr (D > 1)
       for (auto& r : grad_)
         for (auto& c : r) c.assign(N, 0.0);
@@ -80,7 +102,7 @@ class MusclEngine {
     int mmax = 0;
     for (int a = 0; a < D; ++a) mmax = std::max(mmax, g.count[a]);
     for (auto& b : buf_) b.assign(static_cast<std::size_t>(mmax + 4), 0.0);
-    flux_.assign(static_cast<std::size_t>(mmax + 1) * nf, 0.0);
+    for (auto& f : flux_) f.assign(static_cast<std::size_t>(mmax + 1), 0.0);
     if constexpr (D > 1)
       for (auto& r : gbuf_)
         for (auto& c : r) c.assign(static_cast<std::size_t>(mmax + 4), 0.0);
@@ -91,6 +113,29 @@ class MusclEngine {
   const Grid<D>& grid() const noexcept { return grid_; }
   Diagnostics& diagnostics() noexcept { return diag_; }
   const Diagnostics& diagnostics() const noexcept { return diag_; }
+
+  /// Whether the mass the density floor adds is taken back from the same column (default
+  /// on; off restores the non-conservative floor, for comparisons).
+  void set_floor_mass_conservation(bool on) noexcept { conserve_floor_mass_ = on; }
+  bool floor_mass_conservation() const noexcept { return conserve_floor_mass_; }
+  /// Σ over columns and stages of the mass the density floor added, and of the part taken
+  /// back (in units of n × cells; divide by the number of columns and multiply by Δz for a
+  /// column mass).
+  double floor_mass_added() const noexcept { return floor_mass_added_; }
+  double floor_mass_returned() const noexcept { return floor_mass_returned_; }
+
+  // Test and benchmark hooks (no effect on the state):
+  /// the right-hand side of the current state at effective gravity geff (into rhs());
+  void evaluate_rhs_now(double geff) {
+    primitives(st_.fields);
+    evaluate_rhs(geff);
+  }
+  const std::array<Array, nf>& rhs() const noexcept { return rhs_; }
+  /// the per-cell pass alone (floored n, u, T, closures, c_s);
+  void primitives_now() { primitives(st_.fields); }
+  /// the face-flux sweep along z alone (accumulates into rhs(); call primitives_now()
+  /// first): nz + 1 faces per column.
+  void vertical_sweep_now() { sweep<vz>(); }
 
   void set_primitive(std::size_t i, double n, const std::array<double, D>& u, double T) {
     auto& U = st_.fields;
@@ -214,24 +259,43 @@ class MusclEngine {
   // ------------------------------------------------------------ primitives
   void primitives(const std::array<Array, nf>& U) {
     const std::size_t N = grid_.size();
-    const double nfl = prm_.muscl.density_floor, tfl = prm_.muscl.temperature_floor;
-    for (std::size_t i = 0; i < N; ++i) {
-      const double n = std::max(U[Fi::n][i], nfl);
-      double k = 0.0;
-      for (int a = 0; a < D; ++a) {
-        const double u = U[Fi::u0 + a][i] / n;
-        u_[a][i] = u;
-        k += u * u;
-      }
-      n_[i] = n;
-      T_[i] = std::max((U[Fi::T][i] / n - 0.5 * k) / cv_, tfl);
-      const auto cl = Model::closures(n, T_[i], prm_.model);
-      mu_[i] = cl.mu;
-      lam_[i] = cl.lambda;
-      kap_[i] = cl.kappa;
-      gam_[i] = cl.gamma;
-    }
+    std::size_t i = 0;
+    if constexpr (Simd)
+      for (; i + B::size <= N; i += B::size) cell_primitives<B>(U, i);
+    for (; i < N; ++i) cell_primitives<double>(U, i);
     if constexpr (D > 1) cell_gradients();
+  }
+
+  /// n (floored), u, T (floored), the transport coefficients, γ and c_s at cell(s) i.
+  template <class T>
+  void cell_primitives(const std::array<Array, nf>& U, std::size_t i) {
+    using std::sqrt;
+    const double nfl = prm_.muscl.density_floor, tfl = prm_.muscl.temperature_floor;
+    const T n = simd::vmax(simd::load<T>(U[Fi::n].data() + i), T(nfl));
+    T k = T(0.0);
+    for (int a = 0; a < D; ++a) {
+      const T u = simd::load<T>(U[Fi::u0 + a].data() + i) / n;
+      simd::store(u_[a].data() + i, u);
+      k = k + u * u;
+    }
+    simd::store(n_.data() + i, n);
+    const T t = simd::vmax((simd::load<T>(U[Fi::T].data() + i) / n - T(0.5) * k) / T(cv_), T(tfl));
+    simd::store(T_.data() + i, t);
+    T c2;
+    Closures<T> cl;
+    if constexpr (requires { Model::template closures_and_rates<T>(n, t, prm_.model); }) {
+      const auto ls = Model::template closures_and_rates<T>(n, t, prm_.model);
+      cl = ls.cl;
+      c2 = ls.c2;
+    } else {
+      cl = Model::template closures<T>(n, t, prm_.model);
+      c2 = Model::template sound_speed2<T>(n, t, prm_.model);
+    }
+    simd::store(mu_.data() + i, cl.mu);
+    simd::store(lam_.data() + i, cl.lambda);
+    simd::store(kap_.data() + i, cl.kappa);
+    simd::store(gam_.data() + i, cl.gamma);
+    simd::store(c_.data() + i, sqrt(c2));
   }
 
   double stable_dt() {
@@ -239,7 +303,7 @@ class MusclEngine {
     const auto& mc = prm_.muscl;
     double adv = 0.0, diff = 0.0, cool = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
-      const double c = std::sqrt(Model::sound_speed2(n_[i], T_[i], prm_.model));
+      const double c = c_[i];
       double s = 0.0;
       for (int a = 0; a < D; ++a) s += (std::abs(u_[a][i]) + c) / grid_.spacing[a];
       adv = std::max(adv, s);
@@ -321,107 +385,150 @@ class MusclEngine {
   void line(std::size_t start, std::size_t stride, int m) {
     constexpr bool wall = (A == vz);
     const double h = grid_.spacing[A];
-    auto src = [&](int j, int slot) -> double {
-      int jj = j;
-      double sign = 1.0;
-      if constexpr (wall) {
-        if (j < 0) {
-          jj = -1 - j;
-          if (slot == kU + A) sign = -1.0;
-        } else if (j >= m) {
-          jj = 2 * m - 1 - j;
-          if (slot == kU + A) sign = -1.0;
-        }
+    // fill the line buffers (index j + 2 for cell j, two ghosts per side)
+    const Array* srcs[nbuf];
+    srcs[kN] = &n_;
+    for (int b = 0; b < D; ++b) srcs[kU + b] = &u_[b];
+    srcs[kT] = &T_;
+    srcs[kMu] = &mu_;
+    srcs[kLam] = &lam_;
+    srcs[kKap] = &kap_;
+    for (int s = 0; s < nbuf; ++s) {
+      const double* x = srcs[s]->data() + start;
+      double* o = buf_[s].data() + 2;
+      if (stride == 1) {
+        std::copy(x, x + m, o);
       } else {
-        jj = ((j % m) + m) % m;
+        for (int j = 0; j < m; ++j) o[j] = x[static_cast<std::size_t>(j) * stride];
       }
-      const std::size_t i = start + static_cast<std::size_t>(jj) * stride;
-      double v;
-      if (slot == kN) v = n_[i];
-      else if (slot == kT) v = T_[i];
-      else if (slot == kMu) v = mu_[i];
-      else if (slot == kLam) v = lam_[i];
-      else if (slot == kKap) v = kap_[i];
-      else v = u_[slot - kU][i];
-      return sign * v;
-    };
-    for (int s = 0; s < nbuf; ++s)
-      for (int j = -2; j < m + 2; ++j) buf_[s][static_cast<std::size_t>(j + 2)] = src(j, s);
+      if constexpr (wall) {  // mirror ghosts; the normal velocity changes sign
+        const double sg = (s == kU + A) ? -1.0 : 1.0;
+        o[-1] = sg * o[0];
+        o[-2] = sg * o[1];
+        o[m] = sg * o[m - 1];
+        o[m + 1] = sg * o[m - 2];
+      } else {  // periodic
+        o[-1] = o[m - 1];
+        o[-2] = o[m - 2];
+        o[m] = o[0];
+        o[m + 1] = o[1];
+      }
+    }
     if constexpr (D > 1) {
       // tangential gradients ∂_c u_b (c != A); under the mirror along A they change
       // sign with u_b when b == A
       for (int b = 0; b < D; ++b)
         for (int c = 0; c < D; ++c) {
           if (c == A) continue;
-          for (int j = -2; j < m + 2; ++j) {
-            int jj = j;
-            double sign = 1.0;
-            if constexpr (wall) {
-              if (j < 0 || j >= m) {
-                jj = j < 0 ? -1 - j : 2 * m - 1 - j;
-                if (b == A) sign = -1.0;
-              }
-            } else {
-              jj = ((j % m) + m) % m;
-            }
-            gbuf_[b][c][static_cast<std::size_t>(j + 2)] =
-                sign * grad_[b][c][start + static_cast<std::size_t>(jj) * stride];
+          const double* x = grad_[b][c].data() + start;
+          double* o = gbuf_[b][c].data() + 2;
+          for (int j = 0; j < m; ++j) o[j] = x[static_cast<std::size_t>(j) * stride];
+          if constexpr (wall) {
+            const double sg = (b == A) ? -1.0 : 1.0;
+            o[-1] = sg * o[0];
+            o[-2] = sg * o[1];
+            o[m] = sg * o[m - 1];
+            o[m + 1] = sg * o[m - 2];
+          } else {
+            o[-1] = o[m - 1];
+            o[-2] = o[m - 2];
+            o[m] = o[0];
+            o[m + 1] = o[1];
           }
         }
     }
-    const int jfirst = wall ? -1 : 0;
-    for (int j = jfirst; j < m; ++j) {  // face j + ½ between cells j and j + 1
-      double F[nf];
-      face_flux<A>(j + 2, h, F);
-      if constexpr (wall) {
-        if (j == -1 || j == m - 1) {
-          const double pi_zz = F[Fi::u0 + A];
-          for (int f = 0; f < nf; ++f) F[f] = 0.0;  // impenetrable, free slip, adiabatic
-          F[Fi::u0 + A] = pi_zz;
-          (j == -1 ? wall_now_.plate : wall_now_.ceiling) += pi_zz;
+    // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf
+    // (buffer index jf + 1 on its left); periodic lines compute faces 1 ... m and copy m to 0
+    line_fluxes<A>(wall ? 0 : 1, m, h);
+    if constexpr (wall) {
+      for (int side = 0; side < 2; ++side) {
+        const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);
+        const double pi_zz = flux_[Fi::u0 + A][jf];
+        for (int f = 0; f < nf; ++f) flux_[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
+        flux_[Fi::u0 + A][jf] = pi_zz;
+        (side == 0 ? wall_now_.plate : wall_now_.ceiling) += pi_zz;
+      }
+    } else {
+      for (int f = 0; f < nf; ++f) flux_[f][0] = flux_[f][static_cast<std::size_t>(m)];
+    }
+    const double inv_h = 1.0 / h;
+    for (int f = 0; f < nf; ++f) {
+      double* r = rhs_[f].data() + start;
+      const double* F = flux_[f].data();
+      if (stride == 1) {
+        for (int j = 0; j < m; ++j) {
+          r[j] += F[j] * inv_h;
+          r[j] -= F[j + 1] * inv_h;
         }
-      }
-      const double inv_h = 1.0 / h;
-      if (j >= 0) {
-        const std::size_t i = start + static_cast<std::size_t>(j) * stride;
-        for (int f = 0; f < nf; ++f) rhs_[f][i] -= F[f] * inv_h;
-      }
-      const int jr = (!wall && j == m - 1) ? 0 : j + 1;
-      if (jr < m) {
-        const std::size_t i = start + static_cast<std::size_t>(jr) * stride;
-        for (int f = 0; f < nf; ++f) rhs_[f][i] += F[f] * inv_h;
+      } else {
+        for (int j = 0; j < m; ++j) {
+          double& x = r[static_cast<std::size_t>(j) * stride];
+          x += F[j] * inv_h;
+          x -= F[j + 1] * inv_h;
+        }
       }
     }
   }
 
+  /// Face fluxes jf = j0 ... m of the current line into flux_: batches, then a scalar tail.
   template <int A>
-  void face_flux(int jb, double h, double* F) const {
+  void line_fluxes(int j0, int m, double h) {
+    int jf = j0;
+    if constexpr (Simd) {
+      constexpr int w = static_cast<int>(B::size);
+      for (; jf + w <= m + 1; jf += w) face_flux<B, A>(static_cast<std::size_t>(jf), h);
+    }
+    for (; jf <= m; ++jf) face_flux<double, A>(static_cast<std::size_t>(jf), h);
+  }
+
+  /// p and c_s² at a reconstructed face state, sharing χ when the model can.
+  template <class T>
+  void pressure_and_sound_speed(const T& n, const T& t, T& p, T& c2) const noexcept {
+    if constexpr (requires { Model::template closures_and_rates<T>(n, t, prm_.model); }) {
+      const auto ls = Model::template closures_and_rates<T>(n, t, prm_.model);
+      p = ls.cl.p;
+      c2 = ls.c2;
+    } else {
+      p = Model::template closures<T>(n, t, prm_.model).p;
+      c2 = Model::template sound_speed2<T>(n, t, prm_.model);
+    }
+  }
+
+  /// The flux through the face(s) starting at flux index jf (cells jf - 1 | jf, buffer
+  /// indices l = jf + 1 and r = jf + 2), on double or on a batch of consecutive faces.
+  template <class T, int A>
+  void face_flux(std::size_t jf, double h) {
+    using std::abs;
+    using std::sqrt;
     const auto& mc = prm_.muscl;
-    const std::size_t l = static_cast<std::size_t>(jb), r = l + 1;
-    auto recon = [&](int s, double& xl, double& xr) {
-      const auto& x = buf_[s];
-      const double sl = limited_slope(mc.limiter, x[l] - x[l - 1], x[l + 1] - x[l]);
-      const double sr = limited_slope(mc.limiter, x[r] - x[r - 1], x[r + 1] - x[r]);
-      xl = x[l] + 0.5 * sl;
-      xr = x[r] - 0.5 * sr;
+    const std::size_t l = jf + 1, r = l + 1;
+    auto ld = [&](int s, std::size_t i) { return simd::load<T>(buf_[s].data() + i); };
+    auto recon = [&](int s, T& xl, T& xr) {
+      const T xm = ld(s, l - 1), x0 = ld(s, l), x1 = ld(s, r), x2 = ld(s, r + 1);
+      const T d1 = x1 - x0;
+      const T sl = limited_slope<T>(mc.limiter, x0 - xm, d1);
+      const T sr = limited_slope<T>(mc.limiter, d1, x2 - x1);
+      xl = x0 + T(0.5) * sl;
+      xr = x1 - T(0.5) * sr;
     };
-    double nL, nR, TL, TR, uL[D], uR[D];
+    T nL, nR, TL, TR, uL[D], uR[D];
     recon(kN, nL, nR);
     recon(kT, TL, TR);
     for (int b = 0; b < D; ++b) recon(kU + b, uL[b], uR[b]);
-    nL = std::max(nL, mc.density_floor);
-    nR = std::max(nR, mc.density_floor);
-    TL = std::max(TL, mc.temperature_floor);
-    TR = std::max(TR, mc.temperature_floor);
-    const double pL = Model::closures(nL, TL, prm_.model).p;
-    const double pR = Model::closures(nR, TR, prm_.model).p;
-    const double cL = std::sqrt(Model::sound_speed2(nL, TL, prm_.model));
-    const double cR = std::sqrt(Model::sound_speed2(nR, TR, prm_.model));
-    double UL[nf], UR[nf], FL[nf], FR[nf];
-    double kL = 0.0, kR = 0.0;
-    for (int b = 0; b < D; ++b) {
-      kL += uL[b] * uL[b];
-      kR += uR[b] * uR[b];
+    nL = simd::vmax(nL, T(mc.density_floor));
+    nR = simd::vmax(nR, T(mc.density_floor));
+    TL = simd::vmax(TL, T(mc.temperature_floor));
+    TR = simd::vmax(TR, T(mc.temperature_floor));
+    T pL, pR, cL, cR;
+    pressure_and_sound_speed(nL, TL, pL, cL);
+    pressure_and_sound_speed(nR, TR, pR, cR);
+    cL = sqrt(cL);
+    cR = sqrt(cR);
+    T UL[nf], UR[nf], FL[nf], FR[nf], F[nf];
+    T kL = uL[0] * uL[0], kR = uR[0] * uR[0];
+    for (int b = 1; b < D; ++b) {
+      kL = kL + uL[b] * uL[b];
+      kR = kR + uR[b] * uR[b];
     }
     UL[Fi::n] = nL;
     UR[Fi::n] = nR;
@@ -430,74 +537,114 @@ class MusclEngine {
     for (int b = 0; b < D; ++b) {
       UL[Fi::u0 + b] = nL * uL[b];
       UR[Fi::u0 + b] = nR * uR[b];
-      FL[Fi::u0 + b] = nL * uL[A] * uL[b] + (b == A ? pL : 0.0);
-      FR[Fi::u0 + b] = nR * uR[A] * uR[b] + (b == A ? pR : 0.0);
+      FL[Fi::u0 + b] = nL * uL[A] * uL[b];
+      FR[Fi::u0 + b] = nR * uR[A] * uR[b];
     }
-    UL[Fi::T] = nL * (0.5 * kL + cv_ * TL);
-    UR[Fi::T] = nR * (0.5 * kR + cv_ * TR);
+    FL[Fi::u0 + A] = FL[Fi::u0 + A] + pL;
+    FR[Fi::u0 + A] = FR[Fi::u0 + A] + pR;
+    UL[Fi::T] = nL * (T(0.5) * kL + T(cv_) * TL);
+    UR[Fi::T] = nR * (T(0.5) * kR + T(cv_) * TR);
     FL[Fi::T] = (UL[Fi::T] + pL) * uL[A];
     FR[Fi::T] = (UR[Fi::T] + pR) * uR[A];
     if (mc.flux == RiemannFlux::hll) {
-      const double SL = std::min(uL[A] - cL, uR[A] - cR);
-      const double SR = std::max(uL[A] + cL, uR[A] + cR);
-      if (SL >= 0.0) {
-        for (int f = 0; f < nf; ++f) F[f] = FL[f];
-      } else if (SR <= 0.0) {
-        for (int f = 0; f < nf; ++f) F[f] = FR[f];
-      } else {
-        const double inv = 1.0 / (SR - SL);
-        for (int f = 0; f < nf; ++f)
-          F[f] = (SR * FL[f] - SL * FR[f] + SL * SR * (UR[f] - UL[f])) * inv;
+      const T SL = simd::vmin(uL[A] - cL, uR[A] - cR);
+      const T SR = simd::vmax(uL[A] + cL, uR[A] + cR);
+      const auto left = SL >= T(0.0), right = SR <= T(0.0);
+      const T inv = T(1.0) / simd::select(SR > SL, SR - SL, T(1.0));
+      for (int f = 0; f < nf; ++f) {
+        const T mid = (SR * FL[f] - SL * FR[f] + SL * SR * (UR[f] - UL[f])) * inv;
+        F[f] = simd::select(left, FL[f], simd::select(right, FR[f], mid));
       }
     } else {
-      const double S = std::max(std::abs(uL[A]) + cL, std::abs(uR[A]) + cR);
-      for (int f = 0; f < nf; ++f) F[f] = 0.5 * (FL[f] + FR[f]) - 0.5 * S * (UR[f] - UL[f]);
+      const T S = simd::vmax(abs(uL[A]) + cL, abs(uR[A]) + cR);
+      for (int f = 0; f < nf; ++f)
+        F[f] = T(0.5) * (FL[f] + FR[f]) - T(0.5) * S * (UR[f] - UL[f]);
     }
     if constexpr (Model::has_transport) {
-      const double mu = 0.5 * (buf_[kMu][l] + buf_[kMu][r]);
-      const double lam = 0.5 * (buf_[kLam][l] + buf_[kLam][r]);
-      const double kap = 0.5 * (buf_[kKap][l] + buf_[kKap][r]);
-      double du[D][D];  // du[b][c] = ∂_c u_b at the face
+      const T mu = T(0.5) * (ld(kMu, l) + ld(kMu, r));
+      const T lam = T(0.5) * (ld(kLam, l) + ld(kLam, r));
+      const T kap = T(0.5) * (ld(kKap, l) + ld(kKap, r));
+      T du[D][D];  // du[b][c] = ∂_c u_b at the face
       for (int b = 0; b < D; ++b)
         for (int c = 0; c < D; ++c) {
-          if (c == A) du[b][c] = (buf_[kU + b][r] - buf_[kU + b][l]) / h;
-          else if constexpr (D > 1) du[b][c] = 0.5 * (gbuf_[b][c][l] + gbuf_[b][c][r]);
+          if (c == A) {
+            du[b][c] = (ld(kU + b, r) - ld(kU + b, l)) / T(h);
+          } else if constexpr (D > 1) {
+            du[b][c] = T(0.5) * (simd::load<T>(gbuf_[b][c].data() + l) +
+                                 simd::load<T>(gbuf_[b][c].data() + r));
+          }
         }
-      double div = 0.0;
-      for (int c = 0; c < D; ++c) div += du[c][c];
-      double work = 0.0;
+      T div = du[0][0];
+      for (int c = 1; c < D; ++c) div = div + du[c][c];
+      T work = T(0.0);
       for (int b = 0; b < D; ++b) {
-        const double tau = b == A ? 2.0 * mu * du[A][A] + (lam - 2.0 * inv_d * mu) * div
-                                  : mu * (du[A][b] + du[b][A]);
-        F[Fi::u0 + b] -= tau;
-        work += tau * 0.5 * (buf_[kU + b][l] + buf_[kU + b][r]);
+        const T tau = b == A ? T(2.0) * mu * du[A][A] + (lam - T(2.0 * inv_d) * mu) * div
+                             : mu * (du[A][b] + du[b][A]);
+        F[Fi::u0 + b] = F[Fi::u0 + b] - tau;
+        work = work + tau * (T(0.5) * (ld(kU + b, l) + ld(kU + b, r)));
       }
-      const double q = -kap * (buf_[kT][r] - buf_[kT][l]) / h;
-      F[Fi::T] += q - work;
+      const T q = -(kap * (ld(kT, r) - ld(kT, l)) / T(h));
+      F[Fi::T] = F[Fi::T] + (q - work);
     }
+    for (int f = 0; f < nf; ++f) simd::store(flux_[f].data() + jf, F[f]);
   }
 
+  /// Density and temperature floors after every stage. The density floor raises a cell
+  /// to n_floor keeping u and T (all conserved variables scaled). When
+  /// floor_mass_conservation() is on (default) the mass it adds to a column is taken back
+  /// from the same column, in the same stage, from the cells with n > 100 n_floor, each
+  /// scaled by the common factor 1 - ΔM/Σn (u and T kept), so that the column mass is
+  /// conserved to round-off although the floor acts (the §4.8 scheme has no §4.4
+  /// renormalisation). Momentum and energy are not conserved by either step.
   void apply_floors() {
     auto& U = st_.fields;
     const double nfl = prm_.muscl.density_floor, tfl = prm_.muscl.temperature_floor;
-    for (std::size_t i = 0; i < grid_.size(); ++i) {
-      double n = U[Fi::n][i];
-      if (n < nfl) {
-        const double r = nfl / std::max(n, 1e-300);
+    const int nz = grid_.nz();
+    for (const auto& c : cols_) {
+      double added = 0.0;
+      for (int k = 0; k < nz; ++k) {
+        const std::size_t i = c.base + static_cast<std::size_t>(k);
+        const double n = U[Fi::n][i];
+        if (!(n < nfl)) continue;
         if (diag_.density_floor.count == 0) {
           diag_.density_floor.first_time = st_.time;
           diag_.density_floor.first_cell = i;
         }
         ++diag_.density_floor.count;
+        added += nfl - n;
         if (n > 0.0) {
+          const double r = nfl / n;
           for (int f = 0; f < nf; ++f) U[f][i] *= r;  // keep u and T
+          U[Fi::n][i] = nfl;
         } else {
           U[Fi::n][i] = nfl;
           for (int a = 0; a < D; ++a) U[Fi::u0 + a][i] = 0.0;
           U[Fi::T][i] = nfl * cv_ * tfl;
         }
-        n = nfl;
       }
+      floor_mass_added_ += added;
+      if (added > 0.0 && conserve_floor_mass_) {
+        const double donor = 100.0 * nfl;
+        double W = 0.0;
+        for (int k = 0; k < nz; ++k) {
+          const double n = U[Fi::n][c.base + static_cast<std::size_t>(k)];
+          if (n > donor) W += n;
+        }
+        // the factor stays above 1/2 (ΔM < W/2): otherwise the column is essentially
+        // all floor and the mass is left unconserved (counted in floor_mass_added)
+        if (W > 2.0 * added) {
+          const double r = 1.0 - added / W;
+          for (int k = 0; k < nz; ++k) {
+            const std::size_t i = c.base + static_cast<std::size_t>(k);
+            if (U[Fi::n][i] > donor)
+              for (int f = 0; f < nf; ++f) U[f][i] *= r;
+          }
+          floor_mass_returned_ += added;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < grid_.size(); ++i) {
+      const double n = U[Fi::n][i];
       double k = 0.0;
       for (int a = 0; a < D; ++a) k += U[Fi::u0 + a][i] * U[Fi::u0 + a][i];
       const double kin = 0.5 * k / n;
@@ -557,14 +704,16 @@ class MusclEngine {
   State<D> st_;
   Diagnostics diag_;
   std::array<Array, nf> u0_, rhs_;
-  Array n_, T_, mu_, lam_, kap_, gam_;
+  Array n_, T_, mu_, lam_, kap_, gam_, c_;
   std::array<Array, D> u_;
   std::array<std::array<Array, D>, D> grad_;
   std::array<std::vector<double>, nbuf> buf_;
   std::array<std::array<std::vector<double>, D>, D> gbuf_;
-  std::vector<double> flux_;
+  std::array<std::vector<double>, nf> flux_;  // face fluxes of the current line
   double cv_ = 1.5;
   WallStress wall_now_{};
+  bool conserve_floor_mass_ = true;
+  double floor_mass_added_ = 0.0, floor_mass_returned_ = 0.0;
 };
 
 }  // namespace detail
@@ -572,12 +721,16 @@ class MusclEngine {
 namespace scheme {
 /// The conservative finite-volume scheme (M) of physics.md §4.8; limiter and Riemann
 /// flux are chosen by Params::muscl.
-struct Muscl {
+/// `Simd = false` selects the scalar path (the same kernels on double).
+template <bool Simd = true>
+struct MusclT {
   template <class Stepper>
   static constexpr bool supports = Stepper::stages >= 1 && !std::is_same_v<Stepper, step::AdaptiveEuler>;
   template <int D, class Model, class Stepper>
-  using Engine = detail::MusclEngine<D, Model, Stepper>;
+  using Engine = detail::MusclEngine<D, Model, Stepper, Simd>;
 };
+using Muscl = MusclT<true>;
+using MusclScalar = MusclT<false>;
 }  // namespace scheme
 
 }  // namespace shaken::hydro
