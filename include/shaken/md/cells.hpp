@@ -6,7 +6,7 @@
 // (O(1) insert/remove, no allocation per event); each cell also holds a copy of its first
 // `slots` members (-1 padded, refreshed on every insert/remove), so a neighbour scan reads
 // one 16-byte record per cell instead of chasing `next` through the list (a cell rarely has
-// more than four members). Memory: 16 bytes per cell + 16 per particle.
+// more than four members). Memory: 16 bytes per cell + 12 + 4·Dim per particle.
 
 #include <array>
 #include <cmath>

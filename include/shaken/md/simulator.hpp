@@ -514,7 +514,11 @@ class EventDriven {
       }
       int q = nc;
       while (q > 0 && t < c[q - 1].t) {
-        c[q] = c[q - 1];
+        // Field by field: a 16-byte copy of an entry just stored in pieces is a
+        // store-forwarding stall.
+        c[q].t = c[q - 1].t;
+        c[q].j = c[q - 1].j;
+        c[q].cj = c[q - 1].cj;
         --q;
       }
       c[q] = Candidate{t, js[m], cnt[js[m]]};
