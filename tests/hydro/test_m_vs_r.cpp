@@ -67,10 +67,11 @@ Averages sample(S& s, double f, int first_cycle, int cycles) {
   return out;
 }
 
-void compare(double Gamma, double dz_reference, int first, int cycles) {
+void compare(double Gamma, double dz_reference, double dz_muscl, int first, int cycles) {
   auto pr = reference_params<1>(8.0, Gamma);
   auto pm = pr;
   pr.dz = dz_reference;
+  pm.dz = dz_muscl;
   const double f = pr.shaking->frequency;
   ReferenceColumn r(pr);
   Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> m(pm);
@@ -79,10 +80,13 @@ void compare(double Gamma, double dz_reference, int first, int cycles) {
   double dnu = 0.0;
   for (std::size_t k = 0; k < ar.nu.size(); ++k) dnu = std::max(dnu, std::abs(ar.nu[k] - am.nu[k]));
   MESSAGE("S = 8, Gamma = " << Gamma << ", R at dz = " << dz_reference
-          << ", M at dz = 0.25: max |nu_M - nu_R| (Z <= 40) = " << dnu << ", zmax R = " << ar.zmax
+          << ", M at dz = " << dz_muscl << ", cycles " << first << "-" << first + cycles
+          << ": max |nu_M - nu_R| (Z <= 40) = " << dnu << ", zmax R = " << ar.zmax
           << ", M = " << am.zmax << "; steps R " << ar.steps << " (" << ar.seconds << " s), M "
           << am.steps << " (" << am.seconds << " s); M mass change "
-          << m.column_mass() / 4.7748 - 1.0 << " (density floor)");
+          << m.column_mass() / pm.column_mass - 1.0 << "; M density floor "
+          << m.diagnostics().density_floor.count << " cell hits");
+  CHECK(std::abs(m.column_mass() / pm.column_mass - 1.0) < 1e-12);  // §6.11, conservative
   CHECK(dnu < 0.02);
   CHECK(std::abs(ar.zmax - am.zmax) < 0.25);
 }
@@ -92,7 +96,9 @@ void compare(double Gamma, double dz_reference, int first, int cycles) {
 // z̄_max from 5.77 to 6.04 (physics.md §6.12 asks for < 0.25). M at Δz = 0.25 gives 6.13
 // and is compared with R at Δz = 0.125 (measured: Δν 0.008, Δz̄_max 0.09; before the
 // density dissipation of R: Δν 0.013, Δz̄_max 0.17).
-TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") { compare(56.5, 0.125, 50, 50); }
+TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
+  compare(56.5, 0.125, 0.25, 50, 50);
+}
 
 // physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
 // by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
@@ -130,9 +136,18 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
   CHECK(dnu < 0.02);
 }
 
-// Known failure, kept visible: at Γ = 5.68 the time-averaged ν agrees (0.008) but z̄_max
-// differs by ~1σ (R 4.15, M 5.21 over cycles 30-60), and M gains 0.7 % mass through the
-// density floor. Not resolved (see docs/hydro.md).
-TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68" * doctest::should_fail()) {
-  compare(5.68, 0.25, 30, 30);
-}
+// Γ = 5.68: the motion is periodic (after ~15 cycles the per-cycle means of z_max vary by
+// 0.002σ in both schemes, over cycles 30-130), so z̄_max differences are not averaging noise.
+// With both on Δz = 0.25, z̄_max differed by 1.06σ (R 4.153, M 5.210 over cycles 30-130;
+// max |Δν| 0.008), all of it at one of the 8 sample phases, f t = 0 mod 1, when the layer
+// lands: the profile then has two nearly equal maxima, the compressed gas at the plate and
+// the layer at ≈ 8σ. R's wall node (a point value on the plate, ν = 0.201) is above the
+// layer's peak (0.185), so z_max = 0; M's first cell (the mean over [0, Δz], ν = 0.181) is
+// just below it (0.183), so z_max = 8.25 at that phase (8.25/8 = 1.03σ of the mean); the
+// other seven phase means agree within 0.13σ. The mass-conserving floor (M used to gain
+// 1.3 % over 130 cycles) moved M's z̄_max by only 0.005. Halving M's cells resolves the
+// plate layer: M at Δz = 0.125 gives ν = 0.189 in its first cell (above the layer's 0.184)
+// and z̄_max = 4.166 over cycles 30-40, against R 4.153 (Δz = 0.25) and 4.146 (Δz = 0.125,
+// R is converged here); max |Δν| 0.009. So the test compares R on its production grid with
+// M at Δz = 0.125, as the Γ = 56.5 case compares M with R at Δz = 0.125.
+TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68") { compare(5.68, 0.25, 0.125, 20, 10); }

@@ -1,0 +1,84 @@
+// Scheme M kernels alone, SIMD (xsimd batches along z) vs the scalar path, on a developed
+// production column (S = 8, Γ = 56.5, Δz = 0.25, 1280 cells; 3000 SSP-RK2 steps of warm-up):
+//   BM_M_face_flux   the vertical face-flux sweep (line buffers with mirror ghosts,
+//                    MUSCL reconstruction + limiter, HLL, viscous and heat fluxes, the
+//                    flux divergence into the right-hand side): counter `faces` = faces/s;
+//   BM_M_primitives  the per-cell pass (u, T from the conserved fields, closures, c_s):
+//                    counter `cells` = cells/s;
+//   BM_M_step        the whole step: counter `cell_updates` (one RK stage of one cell)/s.
+// Scheme R's pass-A node kernel is private to its engine; its whole step is timed in
+// bench_hydro (BM_R_column).
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <type_traits>
+
+#include "shaken/hydro.hpp"
+
+using namespace shaken::hydro;
+
+namespace {
+template <class Scheme>
+using Column = Solver<1, model::Spheres, Scheme, step::SspRk2>;
+
+template <class Scheme>
+Column<Scheme> developed(RiemannFlux flux = RiemannFlux::hll) {
+  Params<1, model::Spheres> p;
+  p.shaking = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
+  p.muscl.flux = flux;
+  Column<Scheme> s(p);
+  for (int i = 0; i < 3000; ++i) s.step();
+  return s;
+}
+
+template <class Scheme>
+const char* label() {
+  return std::is_same_v<Scheme, scheme::Muscl> ? xsimd::default_arch::name() : "scalar";
+}
+}  // namespace
+
+template <class Scheme>
+static void BM_M_face_flux(benchmark::State& state) {
+  auto s = developed<Scheme>(state.range(0) == 0 ? RiemannFlux::hll : RiemannFlux::rusanov);
+  s.engine().primitives_now();
+  for (auto _ : state) {
+    s.engine().vertical_sweep_now();
+    benchmark::ClobberMemory();
+  }
+  state.counters["faces"] = benchmark::Counter(static_cast<double>(s.grid().nz() + 1),
+                                               benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(std::string(label<Scheme>()) + (state.range(0) == 0 ? " hll" : " rusanov"));
+}
+BENCHMARK_TEMPLATE(BM_M_face_flux, scheme::Muscl)->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_M_face_flux, scheme::MusclScalar)->Arg(0)->Arg(1);
+
+template <class Scheme>
+static void BM_M_primitives(benchmark::State& state) {
+  auto s = developed<Scheme>();
+  for (auto _ : state) {
+    s.engine().primitives_now();
+    benchmark::ClobberMemory();
+  }
+  state.counters["cells"] = benchmark::Counter(static_cast<double>(s.grid().size()),
+                                               benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(label<Scheme>());
+}
+BENCHMARK_TEMPLATE(BM_M_primitives, scheme::Muscl);
+BENCHMARK_TEMPLATE(BM_M_primitives, scheme::MusclScalar);
+
+template <class Scheme>
+static void BM_M_step(benchmark::State& state) {
+  auto s = developed<Scheme>();
+  for (auto _ : state) {
+    s.step();
+    benchmark::ClobberMemory();
+  }
+  state.counters["cell_updates"] =
+      benchmark::Counter(static_cast<double>(s.grid().size()) * step::SspRk2::stages,
+                         benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(label<Scheme>());
+}
+BENCHMARK_TEMPLATE(BM_M_step, scheme::Muscl);
+BENCHMARK_TEMPLATE(BM_M_step, scheme::MusclScalar);
+
+BENCHMARK_MAIN();
