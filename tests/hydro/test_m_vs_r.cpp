@@ -150,4 +150,6 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
 // and z̄_max = 4.166 over cycles 30-40, against R 4.153 (Δz = 0.25) and 4.146 (Δz = 0.125,
 // R is converged here); max |Δν| 0.009. So the test compares R on its production grid with
 // M at Δz = 0.125, as the Γ = 56.5 case compares M with R at Δz = 0.125.
-TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68") { compare(5.68, 0.25, 0.125, 20, 10); }
+TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68") {
+  compare(5.68, 0.25, 0.125, 20, 10);
+}

@@ -1,11 +1,11 @@
 // Scheme M kernels: mass conservation while the density floor acts (physics.md §6.11,
 // 1e-12 for a conservative scheme), and the xsimd face-flux/primitive kernels against the
 // scalar path (same kernels on double).
+#include <doctest/doctest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <doctest/doctest.h>
 
 #include "shaken/hydro.hpp"
 
@@ -42,10 +42,10 @@ TEST_CASE("scheme M conserves the column mass to round-off while the density flo
   const double added = e.floor_mass_added() * s.grid().dz();
   double nmin = 1.0;
   for (std::size_t i = 0; i < s.grid().size(); ++i) nmin = std::min(nmin, e.n_at(i));
-  MESSAGE("S = 8, Gamma = 5.68, Lz = 40, one cycle, " << s.steps() << " steps: density floor "
-          << e.diagnostics().density_floor.count << " cell hits, mass added by the floor "
-          << added << " (" << added / m0 << " of M), all taken back; max |M(t)/M(0) - 1| = "
-          << err << "; min n = " << nmin);
+  MESSAGE("S = 8, Gamma = 5.68, Lz = 40, one cycle, "
+          << s.steps() << " steps: density floor " << e.diagnostics().density_floor.count
+          << " cell hits, mass added by the floor " << added << " (" << added / m0
+          << " of M), all taken back; max |M(t)/M(0) - 1| = " << err << "; min n = " << nmin);
   REQUIRE(e.diagnostics().density_floor.count > 1000);  // the floor really acts
   CHECK(e.floor_mass_returned() == e.floor_mass_added());
   CHECK(err < 1e-12);
@@ -74,8 +74,8 @@ void compare_rhs(Sa& a, Sb& b, double geff, double tol, const char* what) {
       scale = std::max(scale, std::abs(rb[f][i]));
       diff = std::max(diff, std::abs(ra[f][i] - rb[f][i]));
     }
-    MESSAGE(what << ": field " << f << ": max |rhs_simd - rhs_scalar| / max |rhs| = "
-                 << diff / scale);
+    MESSAGE(what << ": field " << f
+                 << ": max |rhs_simd - rhs_scalar| / max |rhs| = " << diff / scale);
     CHECK(diff <= tol * scale);
   }
 }
@@ -116,8 +116,8 @@ TEST_CASE("scheme M: SIMD kernels agree with the scalar path") {
     dn = std::max(dn, std::abs(x[0][i] / y[0][i] - 1.0));
     dE = std::max(dE, std::abs(x[2][i] / y[2][i] - 1.0));
   }
-  MESSAGE("300 steps SIMD vs scalar: max rel. diff n " << dn << ", E " << dE
-          << "; time " << v.time() - s.time());
+  MESSAGE("300 steps SIMD vs scalar: max rel. diff n " << dn << ", E " << dE << "; time "
+                                                       << v.time() - s.time());
   CHECK(v.time() == doctest::Approx(s.time()).epsilon(1e-12));
   CHECK(dn < 1e-9);
   CHECK(dE < 1e-9);

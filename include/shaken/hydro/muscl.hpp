@@ -557,8 +557,7 @@ class MusclEngine {
       }
     } else {
       const T S = simd::vmax(abs(uL[A]) + cL, abs(uR[A]) + cR);
-      for (int f = 0; f < nf; ++f)
-        F[f] = T(0.5) * (FL[f] + FR[f]) - T(0.5) * S * (UR[f] - UL[f]);
+      for (int f = 0; f < nf; ++f) F[f] = T(0.5) * (FL[f] + FR[f]) - T(0.5) * S * (UR[f] - UL[f]);
     }
     if constexpr (Model::has_transport) {
       const T mu = T(0.5) * (ld(kMu, l) + ld(kMu, r));
@@ -725,7 +724,8 @@ namespace scheme {
 template <bool Simd = true>
 struct MusclT {
   template <class Stepper>
-  static constexpr bool supports = Stepper::stages >= 1 && !std::is_same_v<Stepper, step::AdaptiveEuler>;
+  static constexpr bool supports =
+      Stepper::stages >= 1 && !std::is_same_v<Stepper, step::AdaptiveEuler>;
   template <int D, class Model, class Stepper>
   using Engine = detail::MusclEngine<D, Model, Stepper, Simd>;
 };
