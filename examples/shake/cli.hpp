@@ -42,6 +42,11 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
   c->add_option("--pressure-factor", h.pressure_factor, "two | one_plus_e")->capture_default_str();
   c->add_option("--transport", h.transport, "reference | enskog_full")->capture_default_str();
   c->add_option("--eT", h.e_T, "temperature-dependent restitution (1/0)")->capture_default_str();
+  c->add_option("--horizontal-dissipation", h.horizontal_dissipation,
+                "scheme R: horizontal density dissipation eps4 in [0, 0.25] (0 = off)")
+      ->capture_default_str();
+  c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
+      ->capture_default_str();
 }
 
 struct CommandLine {

@@ -64,7 +64,12 @@ struct HydroOptions : PointOptions {
   std::string pressure_factor = "two";   ///< two | one_plus_e (physics.md §3.4)
   std::string transport = "reference";   ///< reference | enskog_full
   bool e_T = true;                       ///< temperature-dependent restitution
+  /// scheme R: ε₄ of the horizontal density dissipation (docs/hydro.md; 0 = [RC])
+  double horizontal_dissipation = 1.0 / 32.0;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
+  /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
+  /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
+  int threads = 1;
 };
 
 // JSON form of the options (run.json), so that `--resume DIR` needs nothing else.
@@ -130,7 +135,7 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
   j.update({{"method", "hydro"}, {"grid_dim", o.grid_dim}, {"scheme", o.scheme}, {"Lx", o.Lx},
             {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
             {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
-            {"lab_dz", o.lab_dz}});
+            {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -145,6 +150,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("transport").get_to(o.transport);
   j.at("e_T").get_to(o.e_T);
   j.at("lab_dz").get_to(o.lab_dz);
+  j.at("horizontal_dissipation").get_to(o.horizontal_dissipation);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

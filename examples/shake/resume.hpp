@@ -107,6 +107,8 @@ inline MdOptions resolve_md_options(const MdOptions& given) {
 /// `shake hydro` options as run_hydro uses them: resolve_point_options plus the grid checks.
 inline HydroOptions resolve_hydro_options(const HydroOptions& given) {
   HydroOptions o = resolve_point_options(given, "hydro");
+  o.threads = given.threads;  // not recorded in run.json: a resumed run may use other threads
+  shaken::require_range("threads", o.threads, 1, 256, shaken::Bounds::closed);
   shaken::require_range("grid-dim", o.grid_dim, 1, 3, shaken::Bounds::closed);
   if (o.scheme != "R" && o.scheme != "M") throw shaken::InvalidParameter("scheme", o.scheme, "R or M");
   if (o.pressure_factor != "two" && o.pressure_factor != "one_plus_e")
@@ -116,6 +118,7 @@ inline HydroOptions resolve_hydro_options(const HydroOptions& given) {
   shaken::require_positive("dz", o.dz);
   shaken::require_positive("dx", o.dx);
   shaken::require_positive("lab_dz", o.lab_dz);
+  shaken::require_range("horizontal-dissipation", o.horizontal_dissipation, 0.0, 0.25, shaken::Bounds::closed);
   return o;
 }
 

@@ -13,9 +13,11 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <shaken/analysis/lab_frame.hpp>
+#include <shaken/analysis/lateral.hpp>
 #include <shaken/analysis/zmax.hpp>
 #include <shaken/core/layer.hpp>
 #include <shaken/hydro.hpp>
@@ -60,13 +62,15 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       o.pressure_factor == "two" ? hy::model::PressureFactor::two : hy::model::PressureFactor::one_plus_e;
   p.model.transport = o.transport == "reference" ? hy::model::Transport::reference : hy::model::Transport::enskog_full;
   p.model.restitution_T_dependence = o.e_T;
+  p.reference.horizontal_density_dissipation = o.horizontal_dissipation;
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
-  p.threads = 1;
+  p.threads = o.threads;
 
   const fs::path dir = o.out.empty() ? fs::path("out/hydro") / case_name(s.S, s.Gamma) : fs::path(o.out);
-  // The payload layout is part of the kind: "/2" = the per-sample horizontal r.m.s. series.
-  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/2";
+  // The payload layout is part of the kind: "/2" added the per-sample horizontal r.m.s.
+  // series, "/3" the dominant lateral mode per sample.
+  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/3";
   const std::string fingerprint = nlohmann::json(o).dump();
 
   Solver solver(p);
@@ -83,8 +87,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   // Column-mode check (physics.md §4.7), per sample j: rms_max = the largest horizontal
   // r.m.s. of n relative to the horizontal mean over the layer (heights with ν̄ >= 0.05),
   // z_rms_max its plate-frame height, rms_layer = Σ_k rms_k / Σ_k n̄_k (the mass-weighted
-  // mean of the relative r.m.s. over the whole column). Written to horizontal_rms.csv.
-  std::vector<double> rms_j, rms_max, rms_z, rms_layer;
+  // mean of the relative r.m.s. over the whole column), and the dominant horizontal Fourier
+  // mode of n at z_rms_max with its share of the variance (analysis/lateral.hpp; -1, -1,
+  // NaN when rms_max is NaN). Written to horizontal_rms.csv.
+  std::vector<double> rms_j, rms_max, rms_z, rms_layer, mode_kx, mode_ky, mode_share;
   if (!o.resume.empty()) {
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
     shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
@@ -106,6 +112,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     rms_max = r.get_vector<double>();
     rms_z = r.get_vector<double>();
     rms_layer = r.get_vector<double>();
+    mode_kx = r.get_vector<double>();
+    mode_ky = r.get_vector<double>();
+    mode_share = r.get_vector<double>();
     rec.load(r);
     solver.restore(st);
   } else {
@@ -129,6 +138,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     w.put(rms_max);
     w.put(rms_z);
     w.put(rms_layer);
+    w.put(mode_kx);
+    w.put(mode_ky);
+    w.put(mode_share);
     rec.save(w);
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
   };
@@ -164,29 +176,20 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       const auto T_lab = shaken::analysis::to_lab_frame(plate_grid, h.T, h.plate_z, lab_grid);
       rec.add_sample(next_sample, nu_lab, zmax, h.plate_z);
       if constexpr (GD > 1) {
-        const int nz = grid.nz();
-        const std::size_t nc = grid.columns();
-        // NaN (an empty CSV cell) when no height has ν̄ >= 0.05 (a fully expanded layer)
-        double worst = std::numeric_limits<double>::quiet_NaN(), z_worst = worst;
-        double rms_total = 0.0, n_total = 0.0;
-        for (int k = 0; k < nz; ++k) {
-          double var = 0.0;
-          for (std::size_t c = 0; c < nc; ++c) {
-            const double d = solver.engine().n_at(c * static_cast<std::size_t>(nz) + k) - h.n[k];
-            var += d * d;
-          }
-          const double rms = std::sqrt(var / static_cast<double>(nc));
-          rms_total += rms;
-          n_total += h.n[k];
-          if (h.nu[k] >= 0.05 && !(rms / h.n[k] <= worst)) {
-            worst = rms / h.n[k];
-            z_worst = plate_grid.z(static_cast<std::size_t>(k));
-          }
-        }
+        const std::span<const double> n_field(solver.state().fields[0].data(), grid.size());
+        const auto spread = shaken::analysis::lateral_spread(n_field, grid.columns(), plate_grid, h.n, h.nu);
+        shaken::analysis::LateralMode mode{-1, -1, std::numeric_limits<double>::quiet_NaN()};
+        if (!std::isnan(spread.rms_max))
+          mode = shaken::analysis::dominant_mode(n_field, static_cast<std::size_t>(grid.count[0]),
+                                                 GD == 3 ? static_cast<std::size_t>(grid.count[1]) : 1,
+                                                 plate_grid.n, spread.k_rms_max);
         rms_j.push_back(static_cast<double>(next_sample));
-        rms_max.push_back(worst);
-        rms_z.push_back(z_worst);
-        rms_layer.push_back(n_total > 0.0 ? rms_total / n_total : 0.0);
+        rms_max.push_back(spread.rms_max);
+        rms_z.push_back(spread.z_rms_max);
+        rms_layer.push_back(spread.rms_layer);
+        mode_kx.push_back(mode.kx);
+        mode_ky.push_back(mode.ky);
+        mode_share.push_back(mode.share);
       }
       rec.add_field(next_sample, "T", T_lab, n_lab);
     }
@@ -247,6 +250,9 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     t.add("rms_max", rms_max);
     t.add("z_rms_max", rms_z);
     t.add("rms_layer", rms_layer);
+    t.add("mode_kx", mode_kx);
+    t.add("mode_ky", mode_ky);
+    t.add("mode_share", mode_share);
     shaken::io::write_csv(dir / "horizontal_rms.csv", t);
     // statistics over the samples that have a value (NaN entries skipped; null in the
     // manifest when there is none)
@@ -268,7 +274,8 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     m["horizontal_rms_nu"] = {
         {"definition",
          "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k rms_xy(n_k) / "
-         "sum_k mean_xy(n_k); per sample, series in horizontal_rms.csv"},
+         "sum_k mean_xy(n_k); mode_kx, mode_ky, mode_share: the horizontal Fourier mode of n holding the largest share "
+         "of its lateral variance at z_rms_max; per sample, series in horizontal_rms.csv"},
         {"max_over_samples", stat(rms_max.begin(), rms_max.end(), true)},
         {"mean_over_samples", stat(rms_max.begin(), rms_max.end(), false)},
         {"max_last_cycle", last_cycle(rms_max)},

@@ -8,11 +8,16 @@
 // T_a = Σ(v_a − ū_a)²/Σ1 with ū_a pooled over the same snapshots, is then
 // ⟨v_a²⟩_w − ⟨v_a⟩_w², and T = (1/d) Σ_a T_a.
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include <shaken/analysis/lateral.hpp>
 #include <shaken/analysis/zmax.hpp>
 #include <shaken/md.hpp>
 
@@ -39,7 +44,8 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   const auto layer = shaken::Layer<Dim>::from_poured_depth(box, o.ceiling, o.H);
 
   const fs::path dir = o.out.empty() ? fs::path("out/md") / case_name(s.S, s.Gamma) : fs::path(o.out);
-  const std::string kind = "md/" + std::to_string(Dim);
+  // "/2": the payload carries the per-sample lateral mode amplitudes (2-D/3-D)
+  const std::string kind = "md/" + std::to_string(Dim) + "/2";
   const std::string fingerprint = nlohmann::json(o).dump();
 
   typename Sim::params_type p;
@@ -67,6 +73,12 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   std::int64_t cycles_done = 0;
   double wall_before = 0.0;
   double impulse_at_sampling[2] = {0.0, 0.0};
+  // Lateral structure (Dim >= 2), per sample: relative amplitudes a = 2|Σ exp(ik·x)|/N of
+  // the box modes (1,0), (0,1), (1,1), (1,-1) over all particles (analysis/lateral.hpp;
+  // noise floor 2/√N), the MD counterpart of the continuum's horizontal_rms.csv.
+  constexpr std::array<std::array<int, 2>, 4> lateral_k{{{1, 0}, {0, 1}, {1, 1}, {1, -1}}};
+  constexpr int n_modes = Dim >= 3 ? 4 : 1;
+  std::array<std::vector<double>, n_modes> lateral;
   std::optional<Sim> sim;
   if (!o.resume.empty()) {
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
@@ -92,6 +104,7 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     wall_before = r.get<double>();
     impulse_at_sampling[0] = r.get<double>();
     impulse_at_sampling[1] = r.get<double>();
+    for (auto& v : lateral) v = r.get_vector<double>();
     rec.load(r);
     sim.emplace(p, std::move(st));
   } else {
@@ -122,6 +135,7 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
     w.put(impulse_at_sampling[0]);
     w.put(impulse_at_sampling[1]);
+    for (const auto& v : lateral) w.put(v);
     rec.save(w);
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
   };
@@ -156,6 +170,14 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
         }
     }
     const std::size_t j = static_cast<std::size_t>(snap.index);
+    if constexpr (Dim >= 2) {
+      const auto xy = [](const md::ParticleState<Dim>& q) {
+        return std::array<double, 2>{q.r[0], Dim >= 3 ? q.r[1] : 0.0};
+      };
+      for (int m = 0; m < n_modes; ++m)
+        lateral[m].push_back(shaken::analysis::point_mode_amplitude(
+            snap.particles, xy, o.Lx, o.Ly, lateral_k[m][0], lateral_k[m][1]));
+    }
     rec.add_sample(j, nu, shaken::analysis::height_of_maximum(zgrid, nu), sim->plate().position(snap.time));
     for (int a = 0; a < Dim; ++a) {
       rec.add_field(j, "v" + std::to_string(a), mv[a], count);
@@ -262,6 +284,31 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
                  {"stale", cnt.stale}, {"same_time", cnt.same_time}};
   m["checks"] = {{"plate_force_over_weight", force_ratio},
                  {"energy_budget_max_relative_residual", budget_residual}};
+  if constexpr (Dim >= 2) {
+    shaken::io::Table t;
+    std::vector<double> jj, ft;
+    for (std::size_t j = 0; j < lateral[0].size(); ++j) {
+      jj.push_back(static_cast<double>(j));
+      ft.push_back(o.protocol.transient + static_cast<double>(j) / o.protocol.phases);
+    }
+    t.add("j", jj);
+    t.add("ft", ft);
+    const char* names[4] = {"a_10", "a_01", "a_11", "a_1m1"};
+    nlohmann::json lj = {{"definition", "a_k = 2 |sum_j exp(i k.x_j)| / N over all particles, k = 2 pi (kx/Lx, ky/Ly); "
+                                        "noise floor 2/sqrt(N); per sample, series in lateral_modes.csv"},
+                         {"noise_floor", 2.0 / std::sqrt(static_cast<double>(layer.N))}};
+    for (int m = 0; m < n_modes; ++m) {
+      t.add(names[m], lateral[m]);
+      double mean = 0.0, mx = 0.0;
+      for (double v : lateral[m]) {
+        mean += v / static_cast<double>(lateral[m].size());
+        mx = std::max(mx, v);
+      }
+      lj[names[m]] = {{"mean", mean}, {"max", mx}};
+    }
+    shaken::io::write_csv(dir / "lateral_modes.csv", t);
+    m["lateral_modes"] = lj;
+  }
   m["summary"] = write_run_tables(dir, prof, rec, s);
   m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_json(dir / "manifest.json", m);

@@ -9,7 +9,12 @@ rm -rf "$work"; mkdir -p "$work"
 pid=$!
 # Kill once the first checkpoint exists (the run is then mid-way).
 i=0
-while [ ! -f "$work/cut/checkpoint.bin" ]; do
+while if [ -f "$work/ref/lateral_modes.csv" ]; then  # 2-D/3-D MD runs
+  cmp "$work/ref/lateral_modes.csv" "$work/cut/lateral_modes.csv" ||
+    { echo "lateral_modes.csv differs after resume"; exit 1; }
+  [ "$(wc -l < "$work/ref/lateral_modes.csv")" -gt 1 ] || { echo "lateral_modes.csv is empty"; exit 1; }
+fi
+[ ! -f "$work/cut/checkpoint.bin" ]; do
   i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
   sleep 0.01
 done

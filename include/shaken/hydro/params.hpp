@@ -54,6 +54,13 @@ struct ReferenceControls {
   /// n_{k-1}), λ = |u_z| + c_s. It removes the 2Δz mode of n that the centred scheme
   /// cannot see (no pressure feedback). 0 = off ([RC]). See docs/hydro.md.
   double density_dissipation = 1.0 / 32.0;
+  /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
+  /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
+  /// lateral modes of n that the centred horizontal differences barely couple to ∇p
+  /// (sin kΔx ≈ 0.28 for 5 waves on 11 columns). It vanishes identically for a laterally
+  /// uniform field, so the column mode and the 1-D ≡ 3-D identity are unaffected.
+  /// 0 = off ([RC]). See docs/hydro.md.
+  double horizontal_density_dissipation = 1.0 / 32.0;
   double c_diffusive = 1.5;  ///< Δt_D = c Δ²/max(κ/n, λ/n, μ/n), wide stencil ([RC])
   /// Δt_D coefficient with the compact stencil: its 2Δz eigenvalue is 4D/Δz², and D is at
   /// most (7/3) max(κ/n, λ/n, μ/n) (u_z: (4μ/3 + λ)/n), so forward Euler needs c <= 3/14.

@@ -66,6 +66,8 @@ class ReferenceEngine {
     kap_.assign(compact_ ? N : 0, 0.0);
     eps4_ = prm.reference.density_dissipation;
     lam_.assign(eps4_ > 0.0 ? N : 0, 0.0);
+    eps4h_ = D > 1 ? prm.reference.horizontal_density_dissipation : 0.0;
+    lamh_.assign(eps4h_ > 0.0 ? N : 0, 0.0);
     if constexpr (D > 1)
       for (auto& r : rz_) r.assign(compact_ ? N : 0, 0.0);
     tmp1_.assign(N, 0.0);
@@ -247,6 +249,14 @@ class ReferenceEngine {
       simd::store(lam_.data() + i,
                   abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
                       sqrt(ls.c2));
+    if constexpr (D > 1) {
+      if (eps4h_ > 0.0) {
+        T umax = abs(simd::load<T>(st_.fields[Fi::u0].data() + i));
+        for (int a = 1; a < vz; ++a)
+          umax = simd::vmax(umax, abs(simd::load<T>(st_.fields[Fi::u0 + a].data() + i)));
+        simd::store(lamh_.data() + i, umax + sqrt(ls.c2));
+      }
+    }
     if (compact_) {
       // coefficients of the vertical second-order terms, τ_az = c_a ∂_z u_a + r_a:
       // c_a = μ (a horizontal), c_z = 2μ + λ - 2μ/d; r_a collects the rest (cross terms)
@@ -396,6 +406,35 @@ class ReferenceEngine {
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
       if (eps4_ > 0.0) density_dissipation(col.base, dt);
+      if constexpr (D > 1)
+        if (eps4h_ > 0.0) horizontal_density_dissipation(col, dt);
+    }
+  }
+
+  /// Fourth-difference dissipation of n along the horizontal axes
+  /// (ReferenceControls::horizontal_density_dissipation), added to the column's Euler
+  /// update: n_c -= Δt ε₄/Δx_a [d_{c+1/2} - d_{c-1/2}] at every height, with the face flux
+  /// d_{c+1/2} = λ̄ ((n_{c+2} - n_{c-1}) - 3 (n_{c+1} - n_c)), λ̄ the mean of λ_h on the
+  /// face's two columns. Each face's flux is computed by the same expression from the same
+  /// four columns by both of its columns, so the sum of n over every horizontal level (and
+  /// the mass) is conserved to round-off; the grouping makes d exactly 0 for a laterally
+  /// uniform field. Only old-state values are read and only this column's update written,
+  /// so columns can run on any thread. Mode k: decay rate 16 ε₄ λ sin⁴(kΔx/2)/Δx.
+  void horizontal_density_dissipation(const Column<D>& col, double dt) {
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    const double* n = st_.fields[Fi::n].data();
+    const double* l = lamh_.data();
+    double* o = next_[Fi::n].data() + col.base;
+    for (int a = 0; a < vz; ++a) {
+      const double c = dt * eps4h_ / grid_.spacing[a];
+      const double *xm2 = n + col.minus2[a], *xm = n + col.minus[a], *x0 = n + col.base,
+                   *xp = n + col.plus[a], *xp2 = n + col.plus2[a];
+      const double *lm = l + col.minus[a], *l0 = l + col.base, *lp = l + col.plus[a];
+      for (std::size_t k = 0; k < nz; ++k) {
+        const double fp = 0.5 * (l0[k] + lp[k]) * ((xp2[k] - xm[k]) - 3.0 * (xp[k] - x0[k]));
+        const double fm = 0.5 * (lm[k] + l0[k]) * ((xp[k] - xm2[k]) - 3.0 * (x0[k] - xm[k]));
+        o[k] -= c * (fp - fm);
+      }
     }
   }
 
@@ -700,9 +739,9 @@ class ReferenceEngine {
   // compact vertical diffusion: coefficients and remainders of the vertical fluxes
   std::array<Array, D> cz_;
   std::array<Array, D> rz_;
-  Array kap_, lam_;
+  Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
   bool compact_ = false;
-  double eps4_ = 0.0;
+  double eps4_ = 0.0, eps4h_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
   int threads_ = 0;

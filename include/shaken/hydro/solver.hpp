@@ -228,6 +228,8 @@ class Solver {
     require_positive("reference.c_diffusive", r.c_diffusive);
     require_range("reference.density_dissipation", r.density_dissipation, 0.0, 0.25,
                   Bounds::closed);
+    require_range("reference.horizontal_density_dissipation", r.horizontal_density_dissipation,
+                  0.0, 0.25, Bounds::closed);
     require_range("reference.c_diffusive_compact", r.c_diffusive_compact, 0.0, 3.0 / 14.0,
                   Bounds::open_closed);
     require_positive("reference.c_advective", r.c_advective);

@@ -43,7 +43,8 @@ enum Where { kInterior = 0, kBottom = 1, kTop = 2 };
 template <int D>
 struct Column {
   std::size_t base = 0;
-  std::array<std::size_t, (D > 1 ? D - 1 : 1)> plus{}, minus{};
+  /// bases of the neighbouring columns one and two steps along each horizontal axis
+  std::array<std::size_t, (D > 1 ? D - 1 : 1)> plus{}, minus{}, plus2{}, minus2{};
 };
 
 template <int D>
@@ -64,6 +65,10 @@ inline std::vector<Column<D>> make_columns(const Grid<D>& g) {
       hm[a] -= 1;
       cols[c].plus[a] = g.column_base(hp);
       cols[c].minus[a] = g.column_base(hm);
+      hp[a] += 1;
+      hm[a] -= 1;
+      cols[c].plus2[a] = g.column_base(hp);
+      cols[c].minus2[a] = g.column_base(hm);
     }
   }
   return cols;
