@@ -9,12 +9,7 @@ rm -rf "$work"; mkdir -p "$work"
 pid=$!
 # Kill once the first checkpoint exists (the run is then mid-way).
 i=0
-while if [ -f "$work/ref/lateral_modes.csv" ]; then  # 2-D/3-D MD runs
-  cmp "$work/ref/lateral_modes.csv" "$work/cut/lateral_modes.csv" ||
-    { echo "lateral_modes.csv differs after resume"; exit 1; }
-  [ "$(wc -l < "$work/ref/lateral_modes.csv")" -gt 1 ] || { echo "lateral_modes.csv is empty"; exit 1; }
-fi
-[ ! -f "$work/cut/checkpoint.bin" ]; do
+while [ ! -f "$work/cut/checkpoint.bin" ]; do
   i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
   sleep 0.01
 done
@@ -31,6 +26,11 @@ if [ -f "$work/ref/horizontal_rms.csv" ]; then  # 2-D/3-D continuum runs
   cmp "$work/ref/horizontal_rms.csv" "$work/cut/horizontal_rms.csv" ||
     { echo "horizontal_rms.csv differs after resume"; exit 1; }
   [ "$(wc -l < "$work/ref/horizontal_rms.csv")" -gt 1 ] || { echo "horizontal_rms.csv is empty"; exit 1; }
+fi
+if [ -f "$work/ref/lateral_modes.csv" ]; then  # 2-D/3-D MD runs
+  cmp "$work/ref/lateral_modes.csv" "$work/cut/lateral_modes.csv" ||
+    { echo "lateral_modes.csv differs after resume"; exit 1; }
+  [ "$(wc -l < "$work/ref/lateral_modes.csv")" -gt 1 ] || { echo "lateral_modes.csv is empty"; exit 1; }
 fi
 [ ! -f "$work/cut/checkpoint.bin" ] || { echo "checkpoint left behind after completion"; exit 1; }
 echo "resume: bit-identical tables after $sig"
