@@ -7,6 +7,7 @@
 // Z_k = k lab_dz (§5.2) and recorded, T weighted by n (docs/choices.md).
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,7 +91,11 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   // mean of the relative r.m.s. over the whole column), and the dominant horizontal Fourier
   // mode of n at z_rms_max with its share of the variance (analysis/lateral.hpp; -1, -1,
   // NaN when rms_max is NaN). Written to horizontal_rms.csv.
-  std::vector<double> rms_j, rms_max, rms_z, rms_layer, mode_kx, mode_ky, mode_share;
+  // The series, in the column order of the CSV (ft follows j) and of the checkpoint.
+  enum Series { s_j, s_rms_max, s_z, s_layer, s_kx, s_ky, s_share, n_series };
+  static constexpr const char* series_names[n_series] = {"j",         "rms_max", "z_rms_max", "rms_layer",
+                                                         "mode_kx",   "mode_ky", "mode_share"};
+  std::array<std::vector<double>, n_series> lateral;
   if (!o.resume.empty()) {
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
     shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
@@ -108,13 +113,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     st.stress_time = r.get<double>();
     cycles_done = r.get<std::int64_t>();
     wall_before = r.get<double>();
-    rms_j = r.get_vector<double>();
-    rms_max = r.get_vector<double>();
-    rms_z = r.get_vector<double>();
-    rms_layer = r.get_vector<double>();
-    mode_kx = r.get_vector<double>();
-    mode_ky = r.get_vector<double>();
-    mode_share = r.get_vector<double>();
+    for (auto& v : lateral) v = r.get_vector<double>();
     rec.load(r);
     solver.restore(st);
   } else {
@@ -134,13 +133,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     w.put(st.stress_time);
     w.put(cycles_done);
     w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
-    w.put(rms_j);
-    w.put(rms_max);
-    w.put(rms_z);
-    w.put(rms_layer);
-    w.put(mode_kx);
-    w.put(mode_ky);
-    w.put(mode_share);
+    for (const auto& v : lateral) w.put(v);
     rec.save(w);
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
   };
@@ -183,13 +176,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
           mode = shaken::analysis::dominant_mode(n_field, static_cast<std::size_t>(grid.count[0]),
                                                  GD == 3 ? static_cast<std::size_t>(grid.count[1]) : 1,
                                                  plate_grid.n, spread.k_rms_max);
-        rms_j.push_back(static_cast<double>(next_sample));
-        rms_max.push_back(spread.rms_max);
-        rms_z.push_back(spread.z_rms_max);
-        rms_layer.push_back(spread.rms_layer);
-        mode_kx.push_back(mode.kx);
-        mode_ky.push_back(mode.ky);
-        mode_share.push_back(mode.share);
+        const double row[n_series] = {static_cast<double>(next_sample), spread.rms_max, spread.z_rms_max,
+                                      spread.rms_layer, static_cast<double>(mode.kx), static_cast<double>(mode.ky),
+                                      mode.share};
+        for (int c = 0; c < n_series; ++c) lateral[c].push_back(row[c]);
       }
       rec.add_field(next_sample, "T", T_lab, n_lab);
     }
@@ -244,15 +234,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   if constexpr (GD > 1) {
     shaken::io::Table t;
     std::vector<double> ft;
-    for (double j : rms_j) ft.push_back(o.protocol.transient + j / o.protocol.phases);
-    t.add("j", rms_j);
+    for (double j : lateral[s_j]) ft.push_back(o.protocol.transient + j / o.protocol.phases);
+    t.add(series_names[s_j], lateral[s_j]);
     t.add("ft", ft);
-    t.add("rms_max", rms_max);
-    t.add("z_rms_max", rms_z);
-    t.add("rms_layer", rms_layer);
-    t.add("mode_kx", mode_kx);
-    t.add("mode_ky", mode_ky);
-    t.add("mode_share", mode_share);
+    for (int c = s_j + 1; c < n_series; ++c) t.add(series_names[c], lateral[c]);
     shaken::io::write_csv(dir / "horizontal_rms.csv", t);
     // statistics over the samples that have a value (NaN entries skipped; null in the
     // manifest when there is none)
@@ -276,11 +261,11 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
          "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k rms_xy(n_k) / "
          "sum_k mean_xy(n_k); mode_kx, mode_ky, mode_share: the horizontal Fourier mode of n holding the largest share "
          "of its lateral variance at z_rms_max; per sample, series in horizontal_rms.csv"},
-        {"max_over_samples", stat(rms_max.begin(), rms_max.end(), true)},
-        {"mean_over_samples", stat(rms_max.begin(), rms_max.end(), false)},
-        {"max_last_cycle", last_cycle(rms_max)},
-        {"layer_mean_over_samples", stat(rms_layer.begin(), rms_layer.end(), false)},
-        {"layer_max_last_cycle", last_cycle(rms_layer)}};
+        {"max_over_samples", stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), true)},
+        {"mean_over_samples", stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), false)},
+        {"max_last_cycle", last_cycle(lateral[s_rms_max])},
+        {"layer_mean_over_samples", stat(lateral[s_layer].begin(), lateral[s_layer].end(), false)},
+        {"layer_max_last_cycle", last_cycle(lateral[s_layer])}};
   }
   m["summary"] = write_run_tables(dir, prof, rec, s);
   m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
