@@ -121,6 +121,35 @@ TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_
   CHECK(dnu < 0.02);
 }
 
+// The failure above is the size of R's error constant, not a lack of convergence: on three
+// grids z̄_max converges at second order, as a centred scheme should (first-order terms,
+// e.g. a smoothing whose strength does not fall with Δz, would give an observed order near
+// 1). Measured (cycles 50-100): 5.768, 6.043, 6.106 for Δz = 0.25, 0.125, 0.0625, observed
+// order log2(0.275/0.063) = 2.1, Richardson error of Δz = 0.25 ≈ 0.36σ, of Δz = 0.125 ≈ 0.08σ;
+// the §6.12 criterion holds one level finer (0.125 -> 0.0625). See docs/hydro.md.
+TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
+  auto p = reference_params<1>(8.0, 56.5);
+  const double f = p.shaking->frequency;
+  std::vector<Averages> r;
+  for (const double dz : {0.25, 0.125, 0.0625}) {
+    p.dz = dz;
+    ReferenceColumn s(p);
+    r.push_back(sample(s, f, 50, 50));
+  }
+  const double d1 = r[1].zmax - r[0].zmax, d2 = r[2].zmax - r[1].zmax;
+  const double order = std::log2(std::abs(d1 / d2));
+  double dnu = 0.0;
+  for (std::size_t k = 0; k < r[1].nu.size(); ++k)
+    dnu = std::max(dnu, std::abs(r[1].nu[k] - r[2].nu[k]));
+  MESSAGE("scheme R, zmax at dz 0.25, 0.125, 0.0625: " << r[0].zmax << ", " << r[1].zmax << ", "
+          << r[2].zmax << "; observed order " << order << "; dz 0.125 -> 0.0625: max |d nu| "
+          << dnu << " (" << r[2].seconds << " s at 0.0625)");
+  CHECK(d1 * d2 > 0.0);  // monotone approach
+  CHECK(order > 1.5);
+  CHECK(std::abs(d2) < 0.25);
+  CHECK(dnu < 0.02);
+}
+
 TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;

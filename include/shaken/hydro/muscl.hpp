@@ -196,6 +196,12 @@ class MusclEngine {
     }
   }
   void apply_boundary_conditions() {}
+  /// The floors applied once to the initial state (called by Solver after the initial
+  /// condition): every later stage starts from a floored state, and so must the first. A
+  /// state with cells below the floor (an initial table with a dilute tail, n ~ 1e-15) is
+  /// otherwise advanced with primitives taken at n_floor — gravity then adds n_floor g Δt of
+  /// momentum to a cell holding 10⁻¹⁰ of that mass (|u| ~ 10⁶ in one step).
+  void apply_initial_floors() { apply_floors(); }
 
   WallStress wall_stress() const {
     auto* self = const_cast<MusclEngine*>(this);  // workspace only; the state is unchanged

@@ -334,6 +334,7 @@ class Solver {
       }
     }
     engine_.apply_boundary_conditions();
+    if constexpr (requires { engine_.apply_initial_floors(); }) engine_.apply_initial_floors();
   }
 
   ParamsType prm_;
