@@ -45,6 +45,12 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
   c->add_option("--horizontal-dissipation", h.horizontal_dissipation,
                 "scheme R: horizontal density dissipation eps4 in [0, 0.25] (0 = off)")
       ->capture_default_str();
+  c->add_option("--smoothing", h.smoothing,
+                "low-density smoothing of u and T: default (R on, M off) | on | off")
+      ->capture_default_str();
+  c->add_option("--renormalise-mass", h.renormalise_mass,
+                "scheme R: mass renormalisation of physics.md 4.4 (1/0)")
+      ->capture_default_str();
   c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
       ->capture_default_str();
 }

@@ -66,6 +66,12 @@ struct HydroOptions : PointOptions {
   bool e_T = true;                       ///< temperature-dependent restitution
   /// scheme R: ε₄ of the horizontal density dissipation (docs/hydro.md; 0 = [RC])
   double horizontal_dissipation = 1.0 / 32.0;
+  /// low-density smoothing of u and T (physics.md §4.4): "default" (scheme R on, M off),
+  /// "on" or "off" — a switch for studying what the stabilisation does
+  std::string smoothing = "default";
+  /// scheme R: the §4.4 mass renormalisation (off: the non-conservative continuity
+  /// equation's mass drift is left in the run, reported in the manifest)
+  bool renormalise_mass = true;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -135,7 +141,8 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
   j.update({{"method", "hydro"}, {"grid_dim", o.grid_dim}, {"scheme", o.scheme}, {"Lx", o.Lx},
             {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
             {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
-            {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation}});
+            {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
+            {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -151,6 +158,8 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("e_T").get_to(o.e_T);
   j.at("lab_dz").get_to(o.lab_dz);
   j.at("horizontal_dissipation").get_to(o.horizontal_dissipation);
+  j.at("smoothing").get_to(o.smoothing);
+  j.at("renormalise_mass").get_to(o.renormalise_mass);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

@@ -64,6 +64,8 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.model.transport = o.transport == "reference" ? hy::model::Transport::reference : hy::model::Transport::enskog_full;
   p.model.restitution_T_dependence = o.e_T;
   p.reference.horizontal_density_dissipation = o.horizontal_dissipation;
+  if (o.smoothing != "default") p.reference.smoothing = p.muscl.smoothing = o.smoothing == "on";
+  p.reference.renormalise_mass = o.renormalise_mass;
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
   p.threads = o.threads;

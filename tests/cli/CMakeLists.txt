@@ -42,6 +42,7 @@ shaken_cli_case(2 "invalid parameter bin = 0" md --S 8 --Gamma 5 --bin 0 --out $
 shaken_cli_case(2 "invalid parameter pressure-factor = three" hydro --S 8 --Gamma 5 --pressure-factor three --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter threads = 0: allowed \\[1, 256\\]" hydro --S 8 --Gamma 5 --threads 0 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter horizontal-dissipation = 0.5: allowed \\[0, 0.25\\]" hydro --S 8 --Gamma 5 --horizontal-dissipation 0.5 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter smoothing = maybe: allowed default, on or off" hydro --S 8 --Gamma 5 --smoothing maybe --out ${_tmp}/a)
 # The command line itself: unknown options, malformed numbers, missing subcommand (CLI11: exit 1xx)
 shaken_cli_case(109 "The following argument was not expected: --frobnicate" md --S 8 --Gamma 5 --frobnicate)
 shaken_cli_case(104 "Could not convert: --Gamma = abc" md --S 8 --Gamma abc)
