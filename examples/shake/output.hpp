@@ -8,6 +8,7 @@
 //                      written by shake_hydro_impl.hpp; physics.md §4.7)
 // Masked values (T where ν < 0.01, heights no sample reached) are empty fields.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -33,6 +34,21 @@ struct RunProfiles {
 
 /// ν below which T is not reported (physics.md §2.7, [P12]).
 inline constexpr double temperature_mask_nu = 0.01;
+
+/// Mean or maximum of a per-sample series over the samples that have a value (NaN entries
+/// skipped); null in the manifest when there is none.
+template <class It>
+nlohmann::json series_stat(It first, It last, bool want_max) {
+  double acc = 0.0;
+  std::size_t n = 0;
+  for (auto it = first; it != last; ++it) {
+    if (std::isnan(*it)) continue;
+    acc = want_max ? (n ? std::max(acc, *it) : *it) : acc + *it;
+    ++n;
+  }
+  if (n == 0) return nullptr;
+  return want_max ? acc : acc / static_cast<double>(n);
+}
 
 inline void mask_temperature(std::vector<double>& T, const std::vector<double>& nu) {
   for (std::size_t k = 0; k < T.size(); ++k)

@@ -241,32 +241,19 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     t.add("ft", ft);
     for (int c = s_j + 1; c < n_series; ++c) t.add(series_names[c], lateral[c]);
     shaken::io::write_csv(dir / "horizontal_rms.csv", t);
-    // statistics over the samples that have a value (NaN entries skipped; null in the
-    // manifest when there is none)
-    const auto stat = [](auto first, auto last, bool want_max) -> nlohmann::json {
-      double acc = 0.0;
-      std::size_t n = 0;
-      for (auto it = first; it != last; ++it) {
-        if (std::isnan(*it)) continue;
-        acc = want_max ? (n ? std::max(acc, *it) : *it) : acc + *it;
-        ++n;
-      }
-      if (n == 0) return nullptr;
-      return want_max ? acc : acc / static_cast<double>(n);
-    };
     const auto last_cycle = [&](const std::vector<double>& v) {
       const std::size_t n = std::min<std::size_t>(v.size(), static_cast<std::size_t>(o.protocol.phases));
-      return stat(v.end() - static_cast<std::ptrdiff_t>(n), v.end(), true);
+      return series_stat(v.end() - static_cast<std::ptrdiff_t>(n), v.end(), true);
     };
     m["horizontal_rms_nu"] = {
         {"definition",
          "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k rms_xy(n_k) / "
          "sum_k mean_xy(n_k); mode_kx, mode_ky, mode_share: the horizontal Fourier mode of n holding the largest share "
          "of its lateral variance at z_rms_max; per sample, series in horizontal_rms.csv"},
-        {"max_over_samples", stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), true)},
-        {"mean_over_samples", stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), false)},
+        {"max_over_samples", series_stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), true)},
+        {"mean_over_samples", series_stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), false)},
         {"max_last_cycle", last_cycle(lateral[s_rms_max])},
-        {"layer_mean_over_samples", stat(lateral[s_layer].begin(), lateral[s_layer].end(), false)},
+        {"layer_mean_over_samples", series_stat(lateral[s_layer].begin(), lateral[s_layer].end(), false)},
         {"layer_max_last_cycle", last_cycle(lateral[s_layer])}};
   }
   m["summary"] = write_run_tables(dir, prof, rec, s);

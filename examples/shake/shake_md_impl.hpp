@@ -299,12 +299,9 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
                          {"noise_floor", 2.0 / std::sqrt(static_cast<double>(layer.N))}};
     for (int m = 0; m < n_modes; ++m) {
       t.add(names[m], lateral[m]);
-      double mean = 0.0, mx = 0.0;
-      for (double v : lateral[m]) {
-        mean += v / static_cast<double>(lateral[m].size());
-        mx = std::max(mx, v);
-      }
-      lj[names[m]] = {{"mean", mean}, {"max", mx}};
+      const auto& v = lateral[m];
+      lj[names[m]] = {{"mean", series_stat(v.begin(), v.end(), false)},
+                      {"max", series_stat(v.begin(), v.end(), true)}};
     }
     shaken::io::write_csv(dir / "lateral_modes.csv", t);
     m["lateral_modes"] = lj;
