@@ -51,6 +51,9 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
   c->add_option("--renormalise-mass", h.renormalise_mass,
                 "scheme R: mass renormalisation of physics.md 4.4 (1/0)")
       ->capture_default_str();
+  c->add_option("--dissipation-at-walls", h.dissipation_at_walls,
+                "scheme R: density dissipation also at the wall faces (1/0; docs/hydro.md)")
+      ->capture_default_str();
   c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
       ->capture_default_str();
 }

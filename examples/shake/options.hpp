@@ -72,6 +72,9 @@ struct HydroOptions : PointOptions {
   /// scheme R: the §4.4 mass renormalisation (off: the non-conservative continuity
   /// equation's mass drift is left in the run, reported in the manifest)
   bool renormalise_mass = true;
+  /// scheme R: the vertical density dissipation also through the faces next to the walls
+  /// (ReferenceControls::density_dissipation_at_walls)
+  bool dissipation_at_walls = false;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -142,7 +145,8 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
             {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
             {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
             {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
-            {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass}});
+            {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass},
+            {"dissipation_at_walls", o.dissipation_at_walls}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -160,6 +164,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("horizontal_dissipation").get_to(o.horizontal_dissipation);
   j.at("smoothing").get_to(o.smoothing);
   j.at("renormalise_mass").get_to(o.renormalise_mass);
+  j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

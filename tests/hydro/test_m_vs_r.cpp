@@ -150,6 +150,27 @@ TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
   CHECK(dnu < 0.02);
 }
 
+// The same criterion with the density dissipation extended to the faces next to the walls
+// (ReferenceControls::density_dissipation_at_walls, not the default yet): the wall-node
+// odd-even pattern is damped and the coarse grid's error shrinks. Measured, cycles 50-100:
+// 5.798 -> 6.041 (0.243), max |Δν| 0.016; over the paper's cycles 150-250 (shake hydro
+// --dissipation-at-walls 1): 5.898 -> 6.121 (0.223), 0.018. A narrow pass, kept visible.
+TEST_CASE("grid convergence of scheme R with the dissipation at the walls, S = 8, Gamma = 56.5") {
+  auto p = reference_params<1>(8.0, 56.5);
+  p.reference.density_dissipation_at_walls = true;
+  const double f = p.shaking->frequency;
+  ReferenceColumn a(p);
+  p.dz = 0.125;
+  ReferenceColumn b(p);
+  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
+  double dnu = 0.0;
+  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
+  MESSAGE("scheme R with the wall closure, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+          << ", max |d nu| (Z <= 40) = " << dnu);
+  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
+  CHECK(dnu < 0.02);
+}
+
 TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;

@@ -135,3 +135,36 @@ TEST_CASE("invalid stabilisation controls are refused") {
   CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.c_diffusive_compact"),
                        shaken::InvalidParameter);
 }
+
+// The wall closure (ReferenceControls::density_dissipation_at_walls): with the mirror ghost
+// the odd-even mode is, seen from the wall node, the same pure 2Δz mode as in the interior,
+// so in the first step (u = 0, every difference of the mode's pressure vanishes) every node,
+// the wall nodes included, changes by the factor 1 - 16 ε₄ c_s Δt/Δz; without it the wall
+// nodes do not change at all. The trapezoid column mass is conserved either way.
+TEST_CASE("density dissipation at the walls: the wall nodes decay like the interior, mass exact") {
+  const double nu = 0.1, n0 = 6.0 * nu / pi, eps4 = 1.0 / 32.0;
+  const double cs = std::sqrt(model::Spheres::sound_speed2(n0, 1.0, model::Spheres::Params{}));
+  const double factor = 1.0 - 16.0 * eps4 * cs * dt / dz;
+  for (const bool walls : {true, false}) {
+    CAPTURE(walls);
+    auto p = odd_even(Perturbed::n, n0, true, eps4);
+    p.reference.density_dissipation_at_walls = walls;
+    ReferenceColumn s(p);
+    const auto h0 = s.profile();
+    const double m0 = s.column_mass();
+    s.step();
+    const auto h1 = s.profile();
+    const std::size_t last = h0.n.size() - 1;
+    for (const std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{80},
+                                last - 2, last - 1, last}) {
+      CAPTURE(k);
+      const double ratio = (h1.n[k] - n0) / (h0.n[k] - n0);
+      const bool wall = k == 0 || k == last;
+      // the faces next to the wall carry flux only with the closure, so without it the
+      // wall node is untouched and its neighbour sees one face: 1 - 8 c instead of 1 - 16 c
+      const double expect = walls ? factor : (wall ? 1.0 : (k == 1 || k == last - 1 ? 0.5 * (1.0 + factor) : factor));
+      CHECK(ratio == doctest::Approx(expect).epsilon(1e-6));
+    }
+    CHECK(std::abs(s.column_mass() / m0 - 1.0) < 1e-14);
+  }
+}

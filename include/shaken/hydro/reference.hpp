@@ -65,6 +65,7 @@ class ReferenceEngine {
     for (auto& c : cz_) c.assign(compact_ ? N : 0, 0.0);
     kap_.assign(compact_ ? N : 0, 0.0);
     eps4_ = prm.reference.density_dissipation;
+    eps4_walls_ = prm.reference.density_dissipation_at_walls;
     lam_.assign(eps4_ > 0.0 ? N : 0, 0.0);
     eps4h_ = D > 1 ? prm.reference.horizontal_density_dissipation : 0.0;
     lamh_.assign(eps4h_ > 0.0 ? N : 0, 0.0);
@@ -454,6 +455,15 @@ class ReferenceEngine {
     for (int k = 1; k < nz - 2; ++k)
       f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
     double* o = next_[Fi::n].data() + base;
+    if (eps4_walls_) {
+      // mirror ghosts x_{-1} = x_1, x_{nz} = x_{nz-2}; the wall node's control volume is
+      // half a cell and the flux through the wall itself vanishes, so it changes by 2c f
+      const int t = nz - 2;
+      f[0] = 0.5 * (l[0] + l[1]) * (x[2] - 4.0 * x[1] + 3.0 * x[0]);
+      f[t] = 0.5 * (l[t] + l[t + 1]) * (4.0 * x[t] - 3.0 * x[t + 1] - x[t - 1]);
+      o[0] -= 2.0 * c * f[0];
+      o[nz - 1] += 2.0 * c * f[t];
+    }
     for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
   }
 
@@ -741,6 +751,7 @@ class ReferenceEngine {
   std::array<Array, D> rz_;
   Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
   bool compact_ = false;
+  bool eps4_walls_ = false;
   double eps4_ = 0.0, eps4h_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
