@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include "hydrostatic_profile.hpp"
 #include "shaken/hydro.hpp"
 
 using namespace shaken::hydro;
@@ -66,3 +67,28 @@ TEST_CASE("cycle-averaged stress balance at the plate: <Pi(plate)> - <Pi(ceiling
   stress_balance(8.0, 56.5, 0.25, 50, 100);  // measured only: known +2 % deviation, see above
 }
 
+// Hydrostatics (a) (physics.md §6.9) for scheme M, on the grids of scheme R's test in
+// test_hydrostatic.cpp (kept here, in the validation label: 7 s normally, 10 min under the
+// sanitizers of the default suite). With the default floor (10⁻⁵) the tail above
+// z ≈ 11.5 starts floored (uniform n, no pressure gradient) and falls onto the layer, as in
+// scheme R; before the initial state was floored (Solver -> apply_initial_floors), M was
+// advanced from sub-floor cells with primitives taken at the floor and blew up in one step
+// (|u_z| ~ 10⁶ at the ceiling, T ~ 10¹⁴), which is why this test was once too slow to run.
+TEST_CASE("hydrostatics (a), scheme M: the exact profile stays at rest for 20 time units") {
+  using M2 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
+  using hydrostatic::Drift, hydrostatic::hydrostatic_drift;
+  const Drift fine = hydrostatic_drift<M2>(0.0625, 1e-16, 20.0);
+  const Drift mid = hydrostatic_drift<M2>(0.125, 1e-16, 20.0);
+  const Drift def = hydrostatic_drift<M2>(0.25, 1e-5, 20.0);
+  MESSAGE("scheme M, where n > 1e-3: dz = 0.0625: max|u_z| " << fine.umax << ", profile change "
+          << fine.dn << ", max|T-1| " << fine.tdev << "; dz = 0.125: " << mid.umax << ", "
+          << mid.dn << ", " << mid.tdev << "; dz = 0.25 with the default floor: " << def.umax
+          << ", " << def.dn << ", " << def.tdev);
+  CHECK(fine.umax < 1e-3);
+  CHECK(fine.dn < 1e-2);
+  CHECK(fine.tdev < 1e-3);
+  CHECK(mid.umax / fine.umax > 2.0);  // converging
+  CHECK(mid.tdev / fine.tdev > 3.0);
+  CHECK(std::isfinite(def.tdev));
+  CHECK(def.tdev < 1.0);  // the floored tail falls and heats, but nothing blows up
+}
