@@ -3,6 +3,7 @@
 // Lab mapping and z_max as in §5.2-§5.3 (linear interpolation, 3-point parabola).
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -67,6 +68,12 @@ Averages sample(S& s, double f, int first_cycle, int cycles) {
   return out;
 }
 
+double max_dnu(const Averages& x, const Averages& y) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < x.nu.size(); ++k) d = std::max(d, std::abs(x.nu[k] - y.nu[k]));
+  return d;
+}
+
 void compare(double Gamma, double dz_reference, double dz_muscl, int first, int cycles) {
   auto pr = reference_params<1>(8.0, Gamma);
   auto pm = pr;
@@ -77,8 +84,7 @@ void compare(double Gamma, double dz_reference, double dz_muscl, int first, int 
   Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> m(pm);
   const Averages ar = sample(r, f, first, cycles);
   const Averages am = sample(m, f, first, cycles);
-  double dnu = 0.0;
-  for (std::size_t k = 0; k < ar.nu.size(); ++k) dnu = std::max(dnu, std::abs(ar.nu[k] - am.nu[k]));
+  const double dnu = max_dnu(ar, am);
   MESSAGE("S = 8, Gamma = " << Gamma << ", R at dz = " << dz_reference
           << ", M at dz = " << dz_muscl << ", cycles " << first << "-" << first + cycles
           << ": max |nu_M - nu_R| (Z <= 40) = " << dnu << ", zmax R = " << ar.zmax
@@ -89,6 +95,22 @@ void compare(double Gamma, double dz_reference, double dz_muscl, int first, int 
   CHECK(std::abs(m.column_mass() / pm.column_mass - 1.0) < 1e-12);  // §6.11, conservative
   CHECK(dnu < 0.02);
   CHECK(std::abs(ar.zmax - am.zmax) < 0.25);
+}
+
+/// physics.md §6.12: the solver S on the default grid and with Δz halved to 0.125, sampled
+/// over cycles [first, first + cycles); z̄_max must change by < 0.25σ and ν by < 0.02.
+template <class S>
+void check_grid_step(const std::string& what, Params<1, model::Spheres> p, int first, int cycles) {
+  const double f = p.shaking->frequency;
+  S a(p);
+  p.dz = 0.125;
+  S b(p);
+  const Averages x = sample(a, f, first, cycles), y = sample(b, f, first, cycles);
+  const double dnu = max_dnu(x, y);
+  MESSAGE(what << ", dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+          << ", max |d nu| (Z <= 40) = " << dnu);
+  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
+  CHECK(dnu < 0.02);
 }
 }  // namespace
 
@@ -107,18 +129,7 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 // should_fail (not may_fail): the suite turns red when the failure goes away, so the marker
 // cannot outlive the problem.
 TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_fail()) {
-  auto p = reference_params<1>(8.0, 56.5);
-  const double f = p.shaking->frequency;
-  ReferenceColumn a(p);
-  p.dz = 0.125;
-  ReferenceColumn b(p);
-  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
-  double dnu = 0.0;
-  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
-  MESSAGE("scheme R, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
-          << ", max |d nu| (Z <= 40) = " << dnu);
-  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
-  CHECK(dnu < 0.02);
+  check_grid_step<ReferenceColumn>("scheme R", reference_params<1>(8.0, 56.5), 50, 50);
 }
 
 // The failure above is the size of R's error constant, not a lack of convergence: on three
@@ -138,9 +149,7 @@ TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
   }
   const double d1 = r[1].zmax - r[0].zmax, d2 = r[2].zmax - r[1].zmax;
   const double order = std::log2(std::abs(d1 / d2));
-  double dnu = 0.0;
-  for (std::size_t k = 0; k < r[1].nu.size(); ++k)
-    dnu = std::max(dnu, std::abs(r[1].nu[k] - r[2].nu[k]));
+  const double dnu = max_dnu(r[1], r[2]);
   MESSAGE("scheme R, zmax at dz 0.25, 0.125, 0.0625: " << r[0].zmax << ", " << r[1].zmax << ", "
           << r[2].zmax << "; observed order " << order << "; dz 0.125 -> 0.0625: max |d nu| "
           << dnu << " (" << r[2].seconds << " s at 0.0625)");
@@ -158,32 +167,12 @@ TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
 TEST_CASE("grid convergence of scheme R with the dissipation at the walls, S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   p.reference.density_dissipation_at_walls = true;
-  const double f = p.shaking->frequency;
-  ReferenceColumn a(p);
-  p.dz = 0.125;
-  ReferenceColumn b(p);
-  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
-  double dnu = 0.0;
-  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
-  MESSAGE("scheme R with the wall closure, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
-          << ", max |d nu| (Z <= 40) = " << dnu);
-  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
-  CHECK(dnu < 0.02);
+  check_grid_step<ReferenceColumn>("scheme R with the wall closure", p, 50, 50);
 }
 
 TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
-  auto p = reference_params<1>(8.0, 56.5);
-  const double f = p.shaking->frequency;
-  Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> a(p);
-  p.dz = 0.125;
-  Solver<1, model::Spheres, scheme::Muscl, step::SspRk2> b(p);
-  const Averages x = sample(a, f, 30, 30), y = sample(b, f, 30, 30);
-  double dnu = 0.0;
-  for (std::size_t k = 0; k < x.nu.size(); ++k) dnu = std::max(dnu, std::abs(x.nu[k] - y.nu[k]));
-  MESSAGE("scheme M, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
-          << ", max |d nu| (Z <= 40) = " << dnu);
-  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
-  CHECK(dnu < 0.02);
+  using M2 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
+  check_grid_step<M2>("scheme M", reference_params<1>(8.0, 56.5), 30, 30);
 }
 
 // Γ = 5.68: the motion is periodic (after ~15 cycles the per-cycle means of z_max vary by
