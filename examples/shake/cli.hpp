@@ -3,7 +3,10 @@
 // that the fuzz harness tests/fuzz/fuzz_options.cpp parses exactly what `shake` parses.
 // The app binds the options by reference: a CommandLine is neither copied nor moved.
 
+#include <string>
+
 #include <CLI/CLI.hpp>
+#include <shaken/core/error.hpp>
 
 #include "runs.hpp"
 
@@ -56,6 +59,17 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
       ->capture_default_str();
   c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
       ->capture_default_str();
+}
+
+/// The scheme-R controls (`--renormalise-mass`, `--dissipation-at-walls`,
+/// `--horizontal-dissipation`) mean nothing to scheme M; given with `--scheme M` they are
+/// refused rather than silently ignored.
+inline void refuse_reference_only_options(const CLI::App* c, const HydroOptions& h) {
+  if (h.scheme != "M") return;
+  for (const std::string name : {"renormalise-mass", "dissipation-at-walls", "horizontal-dissipation"})
+    if (c->count("--" + name) > 0)
+      throw shaken::InvalidParameter(name, c->get_option("--" + name)->as<std::string>(),
+                                     "only with --scheme R (scheme M has no such control)");
 }
 
 struct CommandLine {

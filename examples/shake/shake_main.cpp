@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
     if (*cl.md_cmd) {
       shake::run_md(cl.md);
     } else if (*cl.hy_cmd) {
+      shake::refuse_reference_only_options(cl.hy_cmd, cl.hy);
       shake::run_hydro(cl.hy);
     } else if (*cl.sw_cmd) {
+      shake::refuse_reference_only_options(cl.sw_cmd, cl.sw.point);
       shake::run_sweep(cl.sw);
     } else if (*cl.rp_cmd) {
       if (cl.full) cl.rp.quick = false;

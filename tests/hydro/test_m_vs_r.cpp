@@ -124,10 +124,13 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 
 // physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
 // by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
-// Known failure, kept visible: scheme R's z̄_max moves by 0.27σ (5.77 -> 6.04; 0.29σ
-// before the density dissipation), while max |Δν| = 0.018 meets its criterion. Marked
-// should_fail (not may_fail): the suite turns red when the failure goes away, so the marker
-// cannot outlive the problem.
+// Known failure, kept visible: scheme R's z̄_max moves by 0.27σ (5.771 -> 6.042; without
+// the wall closure of the density dissipation 5.768 -> 6.043; 0.29σ before the density
+// dissipation), while max |Δν| = 0.018 meets its criterion. Marked should_fail (not
+// may_fail): the suite turns red when the failure goes away, so the marker cannot outlive
+// the problem. (A first, mirror-ghost wall closure passed this test at 0.243σ, but only
+// through an O(1) error at the wall node that does not vanish with Δz; it failed
+// hydrostatics (a), see docs/hydro.md.)
 TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_fail()) {
   check_grid_step<ReferenceColumn>("scheme R", reference_params<1>(8.0, 56.5), 50, 50);
 }
@@ -135,9 +138,10 @@ TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_
 // The failure above is the size of R's error constant, not a lack of convergence: on three
 // grids z̄_max converges at second order, as a centred scheme should (first-order terms,
 // e.g. a smoothing whose strength does not fall with Δz, would give an observed order near
-// 1). Measured (cycles 50-100): 5.768, 6.043, 6.106 for Δz = 0.25, 0.125, 0.0625, observed
-// order log2(0.275/0.063) = 2.1, Richardson error of Δz = 0.25 ≈ 0.36σ, of Δz = 0.125 ≈ 0.08σ;
-// the §6.12 criterion holds one level finer (0.125 -> 0.0625). See docs/hydro.md.
+// 1). Measured (cycles 50-100): 5.771, 6.042, 6.106 for Δz = 0.25, 0.125, 0.0625, observed
+// order log2(0.271/0.064) = 2.08, Richardson error of Δz = 0.25 ≈ 0.36σ, of Δz = 0.125
+// ≈ 0.09σ; the §6.12 criterion holds one level finer (0.125 -> 0.0625: 0.064σ, max |Δν|
+// 0.0040). See docs/hydro.md.
 TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;
@@ -157,17 +161,6 @@ TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
   CHECK(order > 1.5);
   CHECK(std::abs(d2) < 0.25);
   CHECK(dnu < 0.02);
-}
-
-// The same criterion with the density dissipation extended to the faces next to the walls
-// (ReferenceControls::density_dissipation_at_walls, not the default yet): the wall-node
-// odd-even pattern is damped and the coarse grid's error shrinks. Measured, cycles 50-100:
-// 5.798 -> 6.041 (0.243), max |Δν| 0.016; over the paper's cycles 150-250 (shake hydro
-// --dissipation-at-walls 1): 5.898 -> 6.121 (0.223), 0.018. A narrow pass, kept visible.
-TEST_CASE("grid convergence of scheme R with the dissipation at the walls, S = 8, Gamma = 56.5") {
-  auto p = reference_params<1>(8.0, 56.5);
-  p.reference.density_dissipation_at_walls = true;
-  check_grid_step<ReferenceColumn>("scheme R with the wall closure", p, 50, 50);
 }
 
 TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {

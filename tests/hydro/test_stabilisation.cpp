@@ -24,19 +24,16 @@ constexpr int nodes = 161;
 
 enum class Perturbed { n, T, uz };
 
-Params<1, model::Spheres> odd_even(Perturbed what, double n0, bool compact, double eps4) {
-  std::vector<double> z, n, T, u;
-  for (int k = 0; k < nodes; ++k) {
-    const double s = (k % 2 == 0 ? 1.0 : -1.0) * delta;
-    z.push_back(k * dz);
-    n.push_back(n0 * (1.0 + (what == Perturbed::n ? s : 0.0)));
-    T.push_back(1.0 + (what == Perturbed::T ? s : 0.0));
-    u.push_back(what == Perturbed::uz ? s : 0.0);
-  }
+/// A column at rest on [0, L] with the profiles given at z_k = k h (g = 0, e = 1, fixed Δt,
+/// no smoothing or mass renormalisation).
+Params<1, model::Spheres> column(double h, const std::vector<double>& n, const std::vector<double>& T,
+                                 const std::vector<double>& u, bool compact, double eps4) {
+  std::vector<double> z;
+  for (std::size_t k = 0; k < n.size(); ++k) z.push_back(static_cast<double>(k) * h);
   Params<1, model::Spheres> p;
   p.g = 0.0;
   p.Lz = L;
-  p.dz = dz;
+  p.dz = h;
   p.model.e = 1.0;
   p.initial = InitialTable{z, n, T, u, false};
   p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = dt;
@@ -45,6 +42,17 @@ Params<1, model::Spheres> odd_even(Perturbed what, double n0, bool compact, doub
   p.reference.compact_vertical_diffusion = compact;
   p.reference.density_dissipation = eps4;
   return p;
+}
+
+Params<1, model::Spheres> odd_even(Perturbed what, double n0, bool compact, double eps4) {
+  std::vector<double> n, T, u;
+  for (int k = 0; k < nodes; ++k) {
+    const double s = (k % 2 == 0 ? 1.0 : -1.0) * delta;
+    n.push_back(n0 * (1.0 + (what == Perturbed::n ? s : 0.0)));
+    T.push_back(1.0 + (what == Perturbed::T ? s : 0.0));
+    u.push_back(what == Perturbed::uz ? s : 0.0);
+  }
+  return column(dz, n, T, u, compact, eps4);
 }
 
 /// Amplitude of the 2Δz mode of field f over the middle of the column (away from the
@@ -136,9 +144,9 @@ TEST_CASE("invalid stabilisation controls are refused") {
                        shaken::InvalidParameter);
 }
 
-// The wall closure (ReferenceControls::density_dissipation_at_walls): with the mirror ghost
-// the odd-even mode is, seen from the wall node, the same pure 2Δz mode as in the interior,
-// so in the first step (u = 0, every difference of the mode's pressure vanishes) every node,
+// The wall closure (ReferenceControls::density_dissipation_at_walls): its ghost takes the
+// wall slope from the even nodes, to which the odd-even mode looks constant, so the mode is,
+// seen from the wall node, the same pure 2Δz mode as in the interior, and in the first step (u = 0, every difference of the mode's pressure vanishes) every node,
 // the wall nodes included, changes by the factor 1 - 16 ε₄ c_s Δt/Δz; without it the wall
 // nodes do not change at all. The trapezoid column mass is conserved either way.
 TEST_CASE("density dissipation at the walls: the wall nodes decay like the interior, mass exact") {
@@ -167,4 +175,34 @@ TEST_CASE("density dissipation at the walls: the wall nodes decay like the inter
     }
     CHECK(std::abs(s.column_mass() / m0 - 1.0) < 1e-14);
   }
+}
+
+// The wall closure is consistent: for a smooth sloped profile n = n_a exp(-z/H) at rest the
+// first step changes n through the dissipation alone (u = 0), and the wall node's rate
+// (Δn_0/n_0)/Δt must vanish with Δz like the interior's (Taylor expansion of the closure's
+// face flux: O(Δz³), so the rate is O(Δz²); a plain mirror ghost n_{-1} = n_1 would give
+// the Δz-independent -4 ε₄ c_s/H instead). Checked on Δz = 0.25 and 0.125.
+TEST_CASE("density dissipation at the walls: a smooth sloped profile sees an O(dz^2) wall rate") {
+  const double na = 6.0 * 0.1 / pi, H = 2.0, eps4 = 1.0 / 32.0;
+  const double cs = std::sqrt(model::Spheres::sound_speed2(na, 1.0, model::Spheres::Params{}));
+  const double mirror = 4.0 * eps4 * cs / H;
+  std::vector<double> rate;
+  for (const double h : {0.25, 0.125}) {
+    const int count = static_cast<int>(std::lround(L / h)) + 1;
+    std::vector<double> n, T(static_cast<std::size_t>(count), 1.0), u(static_cast<std::size_t>(count), 0.0);
+    for (int k = 0; k < count; ++k) n.push_back(na * std::exp(-k * h / H));
+    auto p = column(h, n, T, u, false, eps4);
+    p.reference.density_dissipation_at_walls = true;
+    p.reference.density_floor = 1e-16;  // below n(L) = 4e-10: no floor mass in the top nodes
+    ReferenceColumn s(p);
+    const double before = s.profile().n[0];
+    const double m0 = s.column_mass();
+    s.step();
+    rate.push_back((s.profile().n[0] / before - 1.0) / dt);
+    CHECK(std::abs(s.column_mass() / m0 - 1.0) < 1e-14);
+  }
+  MESSAGE("wall-node rate at dz 0.25, 0.125: " << rate[0] << ", " << rate[1]
+                                               << " (a mirror ghost: " << -mirror << ")");
+  CHECK(std::abs(rate[0]) < 0.1 * mirror);
+  CHECK(std::abs(rate[1] / rate[0]) < 0.4);  // second order: 0.25; first: 0.5
 }

@@ -54,12 +54,13 @@ struct ReferenceControls {
   /// n_{k-1}), λ = |u_z| + c_s. It removes the 2Δz mode of n that the centred scheme
   /// cannot see (no pressure feedback). 0 = off ([RC]). See docs/hydro.md.
   double density_dissipation = 1.0 / 32.0;
-  /// Extend that dissipation to the two faces next to each wall, with the mirror ghost
-  /// n_{-1} = n_1 (n is even about a reflecting wall) and the half control volume of the
-  /// wall node: the odd–even pattern at the wall (which faulted runs at Δz = 0.125, S = 50,
-  /// low Γ) is then damped like the interior one. false = the faces at the walls carry no
-  /// flux (the default; the results of the reproduction use it). See docs/hydro.md.
-  bool density_dissipation_at_walls = false;
+  /// Extend that dissipation to the faces next to each wall, with the ghost
+  /// n_{-1} = n_1 - 2Δz n'_0 (n'_0 from the even nodes 0, 2, 4) and the half control volume
+  /// of the wall node: the odd–even pattern at the wall (which faulted runs at Δz = 0.125,
+  /// S = 50, low Γ) is then damped like the interior one, and a smooth sloped profile (the
+  /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. The default;
+  /// false = the faces next to the walls carry no flux. See docs/hydro.md.
+  bool density_dissipation_at_walls = true;
   /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
   /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
   /// lateral modes of n that the centred horizontal differences barely couple to ∇p

@@ -456,11 +456,18 @@ class ReferenceEngine {
       f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
     double* o = next_[Fi::n].data() + base;
     if (eps4_walls_) {
-      // mirror ghosts x_{-1} = x_1, x_{nz} = x_{nz-2}; the wall node's control volume is
-      // half a cell and the flux through the wall itself vanishes, so it changes by 2c f
+      // Ghost x_{-1} = x_1 - 2Δz x'_0 with the wall slope from the even nodes alone,
+      // x'_0 = (-3x_0 + 4x_2 - x_4)/(4Δz): the odd-even mode looks constant to it, so for
+      // that mode the face flux is the interior one (8 per unit amplitude), while it is
+      // O(Δz³) for a smooth profile (zero for quadratics), as in the interior. (A plain
+      // mirror ghost, x_{-1} = x_1, gives 2Δz |x'_0| for a sloped profile such as the
+      // hydrostatic one: a wall-node rate -4 ε₄ λ x'_0/x_0 that does not vanish with Δz.)
+      // Mirrored at the ceiling (nz >= 5 is guaranteed by Solver::validate). The wall
+      // node's control volume is half a cell and the wall face carries no flux, so the
+      // wall node changes by 2c f.
       const int t = nz - 2;
-      f[0] = 0.5 * (l[0] + l[1]) * (x[2] - 4.0 * x[1] + 3.0 * x[0]);
-      f[t] = 0.5 * (l[t] + l[t + 1]) * (4.0 * x[t] - 3.0 * x[t + 1] - x[t - 1]);
+      f[0] = 0.5 * (l[0] + l[1]) * (3.0 * x[2] - 4.0 * x[1] + 1.5 * x[0] - 0.5 * x[4]);
+      f[t] = -0.5 * (l[t] + l[t + 1]) * (3.0 * x[t - 1] - 4.0 * x[t] + 1.5 * x[t + 1] - 0.5 * x[t - 3]);
       o[0] -= 2.0 * c * f[0];
       o[nz - 1] += 2.0 * c * f[t];
     }
