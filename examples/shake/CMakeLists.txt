@@ -3,20 +3,22 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-# The git revision, recorded in every run manifest (read at configure time).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE SHAKEN_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _git_rc)
-if(NOT _git_rc EQUAL 0)
-  set(SHAKEN_GIT_REVISION "unknown")
-endif()
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/revision.cpp CONTENT
-  "namespace shake { const char* git_revision() { return \"@SHAKEN_GIT_REVISION@\"; } }\n" @ONLY)
+# The git revision, recorded in every run manifest: regenerated at every build (not only at
+# configure time), so a long-lived build folder does not stamp runs with an old revision.
+set(_revision_cpp ${CMAKE_CURRENT_BINARY_DIR}/revision.cpp)
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                        -DOUTPUT=${_revision_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake)
+add_custom_target(shake_revision
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                          -DOUTPUT=${_revision_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+                  BYPRODUCTS ${_revision_cpp}
+                  COMMENT "git revision for the run manifests")
 
 add_executable(shake shake_main.cpp shake_md.cpp shake_md1.cpp shake_md2.cpp shake_md3.cpp
                      shake_hydro.cpp shake_hydro1.cpp shake_hydro2.cpp shake_hydro3.cpp
                      shake_reproduce.cpp
-                     ${CMAKE_CURRENT_BINARY_DIR}/revision.cpp)
+                     ${_revision_cpp})
+add_dependencies(shake shake_revision)
 target_link_libraries(shake PRIVATE shaken::shaken CLI11::CLI11 nlohmann_json::nlohmann_json
                                     Threads::Threads shaken_warnings)
 target_include_directories(shake PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
