@@ -74,7 +74,7 @@ struct HydroOptions : PointOptions {
   bool renormalise_mass = true;
   /// scheme R: the vertical density dissipation also through the faces next to the walls
   /// (ReferenceControls::density_dissipation_at_walls)
-  bool dissipation_at_walls = true;
+  bool dissipation_at_walls = false;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).

@@ -56,11 +56,13 @@ struct ReferenceControls {
   double density_dissipation = 1.0 / 32.0;
   /// Extend that dissipation to the faces next to each wall, with the ghost
   /// n_{-1} = n_1 - 2Δz n'_0 (n'_0 from the even nodes 0, 2, 4) and the half control volume
-  /// of the wall node: the odd–even pattern at the wall (which faulted runs at Δz = 0.125,
+  /// of the wall node: the odd–even pattern at the wall (which faults runs at Δz = 0.125,
   /// S = 50, low Γ) is then damped like the interior one, and a smooth sloped profile (the
-  /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. The default;
-  /// false = the faces next to the walls carry no flux. See docs/hydro.md.
-  bool density_dissipation_at_walls = true;
+  /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. Not the default:
+  /// on the production grid Δz = 0.25 it makes S = 50, Γ = 2.84 clip a negative T once per
+  /// cycle (255 steps in 250 cycles instead of 12). false = the faces next to the walls
+  /// carry no flux (the default; the reproduction uses it). See docs/hydro.md.
+  bool density_dissipation_at_walls = false;
   /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
   /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
   /// lateral modes of n that the centred horizontal differences barely couple to ∇p
