@@ -6,12 +6,10 @@ find_package(Threads REQUIRED)
 # The git revision, recorded in every run manifest: regenerated at every build (not only at
 # configure time), so a long-lived build folder does not stamp runs with an old revision.
 set(_revision_cpp ${CMAKE_CURRENT_BINARY_DIR}/revision.cpp)
-execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                        -DOUTPUT=${_revision_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake)
-add_custom_target(shake_revision
-                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                          -DOUTPUT=${_revision_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
-                  BYPRODUCTS ${_revision_cpp}
+set(_revision_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${_revision_cpp}
+                  -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake)
+execute_process(COMMAND ${_revision_cmd})  # so that the file exists at generation time
+add_custom_target(shake_revision COMMAND ${_revision_cmd} BYPRODUCTS ${_revision_cpp}
                   COMMENT "git revision for the run manifests")
 
 add_executable(shake shake_main.cpp shake_md.cpp shake_md1.cpp shake_md2.cpp shake_md3.cpp

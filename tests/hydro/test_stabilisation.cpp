@@ -146,9 +146,10 @@ TEST_CASE("invalid stabilisation controls are refused") {
 
 // The wall closure (ReferenceControls::density_dissipation_at_walls): its ghost takes the
 // wall slope from the even nodes, to which the odd-even mode looks constant, so the mode is,
-// seen from the wall node, the same pure 2Δz mode as in the interior, and in the first step (u = 0, every difference of the mode's pressure vanishes) every node,
-// the wall nodes included, changes by the factor 1 - 16 ε₄ c_s Δt/Δz; without it the wall
-// nodes do not change at all. The trapezoid column mass is conserved either way.
+// seen from the wall node, the same pure 2Δz mode as in the interior, and in the first
+// step (u = 0, every difference of the mode's pressure vanishes) every node, the wall nodes
+// included, changes by the factor 1 - 16 ε₄ c_s Δt/Δz; without it the wall nodes do not
+// change at all. The trapezoid column mass is conserved either way.
 TEST_CASE("density dissipation at the walls: the wall nodes decay like the interior, mass exact") {
   const double nu = 0.1, n0 = 6.0 * nu / pi, eps4 = 1.0 / 32.0;
   const double cs = std::sqrt(model::Spheres::sound_speed2(n0, 1.0, model::Spheres::Params{}));
