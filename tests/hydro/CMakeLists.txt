@@ -8,7 +8,7 @@ shaken_add_tests(hydro_dims_tests LABEL hydro SOURCES test_dims.cpp)
 if(OpenMP_CXX_FOUND)  # the threaded scheme-R path against the one-thread path
   target_link_libraries(hydro_dims_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()
-shaken_add_tests(hydro_stabilisation_tests LABEL hydro SOURCES test_stabilisation.cpp)
+shaken_add_tests(hydro_stabilisation_tests LABEL hydro SOURCES test_stabilisation.cpp test_filter.cpp)
 shaken_add_tests(hydro_horizontal_tests LABEL hydro SOURCES test_horizontal_dissipation.cpp)
 shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation.cpp)
 shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)

@@ -668,17 +668,20 @@ class MusclEngine {
     primitives(st_.fields);
     const std::size_t N = grid_.size();
     const int nz = grid_.nz();
-    Array tmp1(N), tmp2(N);
+    constexpr double third = 1.0 / 3.0;
+    Array out(N);
+    std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
     for (int f = 0; f <= D; ++f) {  // u_0..u_{D-1}, then T
       Array& x = f < D ? u_[f] : T_;
-      for (const auto& c : cols_)
-        filter_z(x.data() + c.base, tmp1.data() + c.base, nz, 1.0 / 3.0, 1.0 / 3.0);
-      for (int a = D - 2; a >= 0; --a) {
-        filter_h(cols_, a, nz, tmp1.data(), tmp2.data(), 1.0 / 3.0);
-        std::swap(tmp1, tmp2);
+      for (std::size_t c = 0; c < cols_.size(); ++c) {
+        const std::size_t b = cols_[c].base;
+        filter_column(cols_, c, nz, x.data(), third, third, third, h.data(), bar.data());
+        for (int k = 0; k < nz; ++k) {
+          const std::size_t i = b + static_cast<std::size_t>(k);
+          out[i] = x[i] + std::exp(-prm_.muscl.smoothing_rate * n_[i]) * (bar[k] - x[i]);
+        }
       }
-      for (std::size_t i = 0; i < N; ++i)
-        x[i] += std::exp(-prm_.muscl.smoothing_rate * n_[i]) * (tmp1[i] - x[i]);
+      std::swap(x, out);
     }
     for (std::size_t i = 0; i < N; ++i) {
       std::array<double, D> u;

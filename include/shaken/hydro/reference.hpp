@@ -72,7 +72,6 @@ class ReferenceEngine {
     if constexpr (D > 1)
       for (auto& r : rz_) r.assign(compact_ ? N : 0, 0.0);
     tmp1_.assign(N, 0.0);
-    tmp2_.assign(N, 0.0);
     s_.assign(N, 0.0);
     for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
     hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
@@ -492,8 +491,9 @@ class ReferenceEngine {
   }
 
   /// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
-  /// three-point filter along z, then y and x (periodic). One parallel region; every
-  /// `omp for` ends in a barrier, so each stage sees the previous one complete.
+  /// separable three-point filter along z, y and x (periodic; filter_column). One parallel
+  /// region; every `omp for` and `omp single` ends in a barrier, so each stage sees the
+  /// previous one complete.
   void smooth_low_density() {
     const int nz = grid_.nz();
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
@@ -502,8 +502,6 @@ class ReferenceEngine {
     const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
     constexpr double third = 1.0 / 3.0;
     const double* s = s_.data();
-    double* t1 = tmp1_.data();
-    double* t2 = tmp2_.data();
     [[maybe_unused]] const int nt = nthreads();
     SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
       SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
@@ -512,42 +510,20 @@ class ReferenceEngine {
         exp_scaled(st_.fields[Fi::n].data() + b, -prm_.reference.smoothing_rate, s_.data() + b,
                    std::min(block, N - b));
       }
+      // Per field: X̄ column by column (filter_column reads only X), blended into tmp1_,
+      // and the arrays swapped.
+      std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
       for (int f = Fi::u0; f <= Fi::T; ++f) {
-        double* x = st_.fields[f].data();
+        const double* x = st_.fields[f].data();
+        double* o = tmp1_.data();
         SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
         for (std::ptrdiff_t c = 0; c < nc; ++c) {
-          const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
-          filter_z(x + b, t1 + b, nz, third, third);
-          if constexpr (D == 1)
-            for (int k = 0; k < nz; ++k) x[b + k] += s[b + k] * (t1[b + k] - x[b + k]);
+          const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
+          filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
+          for (int k = 0; k < nz; ++k) o[b + k] = x[b + k] + s[b + k] * (bar[k] - x[b + k]);
         }
-        if constexpr (D == 3) {
-          SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-          for (std::ptrdiff_t c = 0; c < nc; ++c) {
-            const auto& col = cols_[static_cast<std::size_t>(c)];
-            const double* xc = t1 + col.base;
-            const double* xp = t1 + col.plus[1];
-            const double* xm = t1 + col.minus[1];
-            double* o = t2 + col.base;
-            for (int k = 0; k < nz; ++k) o[k] = xc[k] + third * ((xm[k] - xc[k]) + (xp[k] - xc[k]));
-          }
-        }
-        if constexpr (D > 1) {
-          const double* src = D == 3 ? t2 : t1;
-          SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-          for (std::ptrdiff_t c = 0; c < nc; ++c) {
-            const auto& col = cols_[static_cast<std::size_t>(c)];
-            const double* xc = src + col.base;
-            const double* xp = src + col.plus[0];
-            const double* xm = src + col.minus[0];
-            double* xo = x + col.base;
-            const double* sc = s + col.base;
-            for (int k = 0; k < nz; ++k) {
-              const double bar = xc[k] + third * ((xm[k] - xc[k]) + (xp[k] - xc[k]));
-              xo[k] += sc[k] * (bar - xo[k]);
-            }
-          }
-        }
+        SHAKEN_HYDRO_PRAGMA(omp single)
+        std::swap(st_.fields[f], tmp1_);
       }
     }
   }
@@ -564,10 +540,15 @@ class ReferenceEngine {
     SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static) reduction(+ : hits) reduction(min : first))
     for (std::ptrdiff_t c = 0; c < nc; ++c) {
       const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+      // a branch-free count first (it vectorises; most columns of most steps have no hit),
+      // the reset only in a column that has hits
+      std::uint64_t h = 0;
+      for (std::size_t i = b; i < b + nz; ++i) h += x[i] < bound ? 1u : 0u;
+      if (h == 0) continue;
+      hits += h;
       for (std::size_t i = b; i < b + nz; ++i)
         if (x[i] < bound) {
           first = std::min(first, i);
-          ++hits;
           x[i] = value;
         }
     }
@@ -667,16 +648,15 @@ class ReferenceEngine {
 
   void emergency_smoothing() {
     const int nz = grid_.nz();
-    const std::size_t N = grid_.size();
+    std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
     for (int f = 0; f < nf; ++f) {
       const double* x = st_.fields[f].data();  // the old fields (before the update)
-      for (const auto& c : cols_) filter_z(x + c.base, tmp1_.data() + c.base, nz, 0.25, 0.25);
-      for (int a = D - 2; a >= 0; --a) {
-        filter_h(cols_, a, nz, tmp1_.data(), tmp2_.data(), 0.01 / 1.02);
-        std::swap(tmp1_, tmp2_);
-      }
       double* y = next_[f].data();
-      for (std::size_t j = 0; j < N; ++j) y[j] += tmp1_[j] - x[j];
+      for (std::size_t c = 0; c < cols_.size(); ++c) {
+        const std::size_t b = cols_[c].base;
+        filter_column(cols_, c, nz, x, 0.01 / 1.02, 0.25, 0.25, h.data(), bar.data());
+        for (int k = 0; k < nz; ++k) y[b + k] += bar[k] - x[b + k];
+      }
     }
   }
 
@@ -750,7 +730,7 @@ class ReferenceEngine {
   State<D> st_;
   Diagnostics diag_;
   std::array<Array, nf> next_;
-  Array p_, src_, tmp1_, tmp2_, s_;
+  Array p_, src_, tmp1_, s_;
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
   // compact vertical diffusion: coefficients and remainders of the vertical fluxes

@@ -82,16 +82,42 @@ inline void filter_z(const double* x, double* out, int nz, double w, double w_wa
   out[nz - 1] = x[nz - 1] + w_wall * (x[nz - 2] - x[nz - 1]);
 }
 
-/// Periodic three-point filter along horizontal axis a: X + w ((X₋ - X) + (X₊ - X)).
+/// The separable three-point filter of column c, into out[0, nz): periodic means
+/// X + w_h ((X₋ − X) + (X₊ − X)) along the horizontal axes (the last one first), then
+/// filter_z(w_z, w_wall) along z; h is nz values of scratch. A laterally uniform field
+/// passes the horizontal means exactly, so the column and a laterally uniform 3-D grid
+/// agree. The means are linear with constant weights along each axis, so this is the
+/// filter along z first and then y and x (§4.4's order) up to round-off, but it reads
+/// only X and writes one column: the caller can write the filtered field into a second
+/// array while other columns still read X, with no full-grid temporaries.
 template <int D>
-inline void filter_h(const std::vector<Column<D>>& cols, int a, int nz, const double* x,
-                     double* out, double w) {
-  for (const auto& c : cols) {
-    const double* xc = x + c.base;
-    const double* xp = x + c.plus[a];
-    const double* xm = x + c.minus[a];
-    double* o = out + c.base;
-    for (int k = 0; k < nz; ++k) o[k] = xc[k] + w * ((xm[k] - xc[k]) + (xp[k] - xc[k]));
+inline void filter_column(const std::vector<Column<D>>& cols, std::size_t c, int nz,
+                          const double* x, double w_h, double w_z, double w_wall, double* h,
+                          double* out) {
+  const Column<D>& col = cols[c];
+  if constexpr (D == 1) {
+    filter_z(x + col.base, out, nz, w_z, w_wall);
+  } else {
+    const auto mean = [w_h](double m, double x0, double p) {
+      return x0 + w_h * ((m - x0) + (p - x0));
+    };
+    if constexpr (D == 2) {
+      const double *x0 = x + col.base, *xm = x + col.minus[0], *xp = x + col.plus[0];
+      for (int k = 0; k < nz; ++k) h[k] = mean(xm[k], x0[k], xp[k]);
+    } else {
+      // the columns one step along axis 0 (bases are column index × nz), each with its
+      // neighbours along axis 1
+      const std::size_t snz = static_cast<std::size_t>(nz);
+      const Column<D>& cm = cols[col.minus[0] / snz];
+      const Column<D>& cp = cols[col.plus[0] / snz];
+      const double *a0 = x + col.base, *am = x + col.minus[1], *ap = x + col.plus[1];
+      const double *b0 = x + cm.base, *bm = x + cm.minus[1], *bp = x + cm.plus[1];
+      const double *d0 = x + cp.base, *dm = x + cp.minus[1], *dp = x + cp.plus[1];
+      for (int k = 0; k < nz; ++k)
+        h[k] = mean(mean(bm[k], b0[k], bp[k]), mean(am[k], a0[k], ap[k]),
+                    mean(dm[k], d0[k], dp[k]));
+    }
+    filter_z(h, out, nz, w_z, w_wall);
   }
 }
 
