@@ -8,7 +8,7 @@
 // mean time between pops (rebuild when off by more than 2×), giving O(1) amortised cost.
 // Storage: every bucket is a singly linked list of nodes in one pooled array (free list,
 // most recently freed node reused first, so the hot nodes stay in cache); a bucket costs
-// 8 bytes (head, count) instead of a std::vector of its own.
+// 8 bytes (head, count, side by side) instead of a std::vector of its own.
 
 #include <algorithm>
 #include <bit>
@@ -42,11 +42,11 @@ class Calendar {
     const std::int32_t nd = min_node_;
     Node& node = pool_[nd];
     const Event e = node.event();
-    if (min_prev_ < 0) head_[slot] = node.next;
+    if (min_prev_ < 0) slot_[slot].head = node.next;
     else pool_[min_prev_].next = node.next;
     node.next = free_;
     free_ = nd;
-    --count_[slot];
+    --slot_[slot].count;
     --size_;
     --n_ring_;
     min_valid_ = false;
@@ -69,8 +69,7 @@ class Calendar {
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
   void clear() {
-    std::fill(head_.begin(), head_.end(), -1);
-    std::fill(count_.begin(), count_.end(), 0u);
+    std::fill(slot_.begin(), slot_.end(), Slot{});
     pool_.clear();
     free_ = -1;
     overflow_.clear();
@@ -97,7 +96,7 @@ class Calendar {
   double width() const noexcept { return width_; }
   std::size_t buckets() const noexcept { return nb_; }
   std::size_t memory_bytes() const noexcept {
-    return head_.capacity() * 4 + count_.capacity() * 4 + pool_.capacity() * sizeof(Node) +
+    return slot_.capacity() * sizeof(Slot) + pool_.capacity() * sizeof(Node) +
            overflow_.capacity() * sizeof(Event);
   }
 
@@ -137,9 +136,10 @@ class Calendar {
       nd = static_cast<std::int32_t>(pool_.size());
       pool_.emplace_back();
     }
-    pool_[nd] = Node{e.t, e.seq, e.i, e.j, e.ci, e.cj, head_[slot], e.kind};
-    head_[slot] = nd;
-    ++count_[slot];
+    Slot& s = slot_[slot];
+    pool_[nd] = Node{e.t, e.seq, e.i, e.j, e.ci, e.cj, s.head, e.kind};
+    s.head = nd;
+    ++s.count;
     ++n_ring_;
     return nd;
   }
@@ -184,11 +184,11 @@ class Calendar {
     // A crowded bucket means the width is far too large (e.g. before the first tuning):
     // rebuild with a width estimated from the pending events themselves.
     // If a rebuild does not help (many events at one time), wait twice as long each time.
-    if (count_[cur_ & mask_] > kCrowded && pops_since_rebuild_ >= crowd_wait_) {
+    if (slot_[cur_ & mask_].count > kCrowded && pops_since_rebuild_ >= crowd_wait_) {
       rebuild(0.0, wanted_buckets());
-      crowd_wait_ = count_[cur_ & mask_] > kCrowded ? 2 * crowd_wait_ + 1 : 0;
+      crowd_wait_ = slot_[cur_ & mask_].count > kCrowded ? 2 * crowd_wait_ + 1 : 0;
     }
-    while (head_[cur_ & mask_] < 0) {
+    while (slot_[cur_ & mask_].head < 0) {
       if (n_ring_ == 0) {  // jump straight to the earliest overflow event
         std::int64_t b = bucket(overflow_.front().t);
         for (const Event& e : overflow_) b = std::min(b, bucket(e.t));
@@ -199,7 +199,7 @@ class Calendar {
       ++cur_;
       if ((cur_ & mask_) == 0) refill();
     }
-    std::int32_t m = head_[cur_ & mask_], mprev = -1;
+    std::int32_t m = slot_[cur_ & mask_].head, mprev = -1;
     double mt = pool_[m].t;
     std::uint64_t ms = pool_[m].seq;
     for (std::int32_t nd = pool_[m].next, before = m; nd >= 0; before = nd, nd = pool_[nd].next) {
@@ -221,15 +221,15 @@ class Calendar {
     inv_width_ = 1.0 / width;
     nb_ = std::bit_ceil(std::max<std::size_t>(buckets, 16));
     mask_ = static_cast<std::int64_t>(nb_ - 1);
-    head_.assign(nb_, -1);
-    count_.assign(nb_, 0u);
+    slot_.assign(nb_, Slot{});
   }
 
   void rebuild(double width, std::size_t buckets) {
     std::vector<Event> all;
     all.reserve(size_);
     for (std::size_t b = 0; b < nb_; ++b)
-      for (std::int32_t nd = head_[b]; nd >= 0; nd = pool_[nd].next) all.push_back(pool_[nd].event());
+      for (std::int32_t nd = slot_[b].head; nd >= 0; nd = pool_[nd].next)
+        all.push_back(pool_[nd].event());
     all.insert(all.end(), overflow_.begin(), overflow_.end());
     const std::size_t keep_pops = pops_;
     const double keep_first = t_first_;
@@ -247,8 +247,7 @@ class Calendar {
     } else {
       width_ = width;
       inv_width_ = 1.0 / width;
-      std::fill(head_.begin(), head_.end(), -1);
-      std::fill(count_.begin(), count_.end(), 0u);
+      std::fill(slot_.begin(), slot_.end(), Slot{});
     }
     pool_.clear();
     free_ = -1;
@@ -262,8 +261,13 @@ class Calendar {
     check_at_ = keep_check;
   }
 
-  std::vector<std::int32_t> head_;    // first node of each ring slot (-1: empty)
-  std::vector<std::uint32_t> count_;  // events in each ring slot
+  // A ring slot: its first node (-1: empty) and its number of events, side by side, so a
+  // push into a random future bucket touches one cache line of the ring, not two.
+  struct Slot {
+    std::int32_t head = -1;
+    std::uint32_t count = 0;
+  };
+  std::vector<Slot> slot_;
   std::vector<Node> pool_;            // nodes; free ones chained from free_
   std::int32_t free_ = -1;
   std::vector<Event> overflow_;
