@@ -144,8 +144,15 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     try {
       solver.advance_to(t);
     } catch (const hy::SolverFault& e) {
-      throw std::runtime_error(std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
-                               (fs::exists(checkpoint_path(dir)) ? checkpoint_path(dir).string() : "none") + ")");
+      // The one known cause on a finer grid than the production one (docs/hydro.md, known
+      // open problems): the odd-even pattern at the walls that only the wall closure damps.
+      const bool hint = o.scheme == "R" && o.dz < 0.25 && !o.dissipation_at_walls;
+      throw std::runtime_error(
+          std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
+          (fs::exists(checkpoint_path(dir)) ? checkpoint_path(dir).string() : "none") + ")" +
+          (hint ? "; scheme R on grids finer than dz = 0.25 needs --dissipation-at-walls 1 "
+                  "at low Gamma (docs/hydro.md, known open problems)"
+                : ""));
     }
   };
 
