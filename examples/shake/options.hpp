@@ -75,6 +75,9 @@ struct HydroOptions : PointOptions {
   /// scheme R: the vertical density dissipation also through the faces next to the walls
   /// (ReferenceControls::density_dissipation_at_walls)
   bool dissipation_at_walls = false;
+  /// scheme R: compact vertical second-order terms (ReferenceControls::
+  /// compact_vertical_diffusion; off = [RC]'s wide stencil)
+  bool compact_diffusion = false;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -146,7 +149,8 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
             {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
             {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
             {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass},
-            {"dissipation_at_walls", o.dissipation_at_walls}});
+            {"dissipation_at_walls", o.dissipation_at_walls},
+            {"compact_diffusion", o.compact_diffusion}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -165,6 +169,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("smoothing").get_to(o.smoothing);
   j.at("renormalise_mass").get_to(o.renormalise_mass);
   j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
+  o.compact_diffusion = j.value("compact_diffusion", false);  // absent in older run.json files
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

@@ -67,6 +67,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   if (o.smoothing != "default") p.reference.smoothing = p.muscl.smoothing = o.smoothing == "on";
   p.reference.renormalise_mass = o.renormalise_mass;
   p.reference.density_dissipation_at_walls = o.dissipation_at_walls;
+  p.reference.compact_vertical_diffusion = o.compact_diffusion;
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
   p.threads = o.threads;
