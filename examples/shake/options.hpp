@@ -78,6 +78,9 @@ struct HydroOptions : PointOptions {
   /// scheme R: compact vertical second-order terms (ReferenceControls::
   /// compact_vertical_diffusion; off = [RC]'s wide stencil)
   bool compact_diffusion = false;
+  /// scheme R: ε₄ of the vertical fourth-difference dissipation of u and T
+  /// (ReferenceControls::velocity_temperature_dissipation; 0 = off, the default)
+  double ut_dissipation = 0.0;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -150,7 +153,7 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
             {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
             {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass},
             {"dissipation_at_walls", o.dissipation_at_walls},
-            {"compact_diffusion", o.compact_diffusion}});
+            {"compact_diffusion", o.compact_diffusion}, {"ut_dissipation", o.ut_dissipation}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -170,6 +173,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("renormalise_mass").get_to(o.renormalise_mass);
   j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
   o.compact_diffusion = j.value("compact_diffusion", false);  // absent in older run.json files
+  o.ut_dissipation = j.value("ut_dissipation", 0.0);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

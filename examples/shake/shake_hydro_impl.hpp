@@ -68,6 +68,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.reference.renormalise_mass = o.renormalise_mass;
   p.reference.density_dissipation_at_walls = o.dissipation_at_walls;
   p.reference.compact_vertical_diffusion = o.compact_diffusion;
+  p.reference.velocity_temperature_dissipation = o.ut_dissipation;
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
   p.threads = o.threads;

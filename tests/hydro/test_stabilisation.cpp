@@ -127,6 +127,34 @@ TEST_CASE("fourth-difference dissipation damps the 2dz mode of n at 16 eps4 c_s/
   CHECK(std::abs(m1 / m0 - 1.0) < 1e-14);
 }
 
+// The same dissipation applied to u and T (ReferenceControls::velocity_temperature_dissipation):
+// alone (ε₄ of n off, wide stencil), the 2Δz mode of T and of u_z decays at 16 ε₄ λ/Δz with
+// λ = |u_z| + c_s. For the T mode λ̄ = c_s + O(δ²) on every face; for the u_z mode |u_z| = δ
+// adds δ/c_s = 5e-5 to the rate, which is put into the expected value.
+TEST_CASE("the dissipation of u and T damps their 2dz modes at 16 eps4 lambda/dz") {
+  const double nu = 0.1, n0 = 6.0 * nu / pi, eps4 = 1.0 / 32.0;
+  const double cs = std::sqrt(model::Spheres::sound_speed2(n0, 1.0, model::Spheres::Params{}));
+  const int steps = 2000;
+  for (const Perturbed what : {Perturbed::T, Perturbed::uz}) {
+    CAPTURE(static_cast<int>(what));
+    auto p = odd_even(what, n0, false, 0.0);
+    p.reference.velocity_temperature_dissipation = eps4;
+    ReferenceColumn s(p);
+    const double mean = what == Perturbed::T ? 1.0 : 0.0;
+    const double a0 = amplitude(s, what, mean);
+    double expect = 1.0;
+    for (int i = 0; i < steps; ++i) {
+      const double lambda = cs + (what == Perturbed::uz ? std::abs(a0 * expect) : 0.0);
+      expect *= 1.0 - 16.0 * eps4 * lambda * dt / dz;
+      s.step();
+    }
+    const double got = amplitude(s, what, mean) / a0;
+    MESSAGE("decay over " << steps << " steps: " << got << " (exact " << expect << ")");
+    CHECK(expect < 0.5);
+    CHECK(got == doctest::Approx(expect).epsilon(1e-6));
+  }
+}
+
 TEST_CASE("without the dissipation the 2dz mode of n stays (no pressure feedback on a collocated grid)") {
   const double nu = 0.1, n0 = 6.0 * nu / pi;
   ReferenceColumn off(odd_even(Perturbed::n, n0, true, 0.0));
@@ -139,6 +167,11 @@ TEST_CASE("invalid stabilisation controls are refused") {
   CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.density_dissipation"),
                        shaken::InvalidParameter);
   p.reference.density_dissipation = 0.0;
+  p.reference.velocity_temperature_dissipation = 0.3;
+  CHECK_THROWS_WITH_AS(ReferenceColumn{p},
+                       doctest::Contains("reference.velocity_temperature_dissipation"),
+                       shaken::InvalidParameter);
+  p.reference.velocity_temperature_dissipation = 0.0;
   p.reference.c_diffusive_compact = 0.5;
   CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.c_diffusive_compact"),
                        shaken::InvalidParameter);

@@ -63,6 +63,13 @@ struct ReferenceControls {
   /// cycle (255 steps in 250 cycles instead of 12). false = the faces next to the walls
   /// carry no flux (the default; the reproduction uses it). See docs/hydro.md.
   bool density_dissipation_at_walls = false;
+  /// The same vertical dissipation applied to the primitive u_a and T (ε₄ of their own;
+  /// faces next to the walls carry none, the wall nodes are set by the boundary
+  /// conditions). Under compression (∂_z u_z < 0) the odd–even modes of u_z and T grow
+  /// like that of n (−u ∂_z u and −p ∇·u/(c_v n) give dδ/dt = −∂_z u_z δ, −(2/3) ∂_z u_z δ)
+  /// and the wide stencil does not damp them. An option for studying the negative-T
+  /// clips; 0 = off (the default, [RC]). See docs/hydro.md.
+  double velocity_temperature_dissipation = 0.0;
   /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
   /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
   /// lateral modes of n that the centred horizontal differences barely couple to ∇p

@@ -66,7 +66,8 @@ class ReferenceEngine {
     kap_.assign(compact_ ? N : 0, 0.0);
     eps4_ = prm.reference.density_dissipation;
     eps4_walls_ = prm.reference.density_dissipation_at_walls;
-    lam_.assign(eps4_ > 0.0 ? N : 0, 0.0);
+    eps4v_ = prm.reference.velocity_temperature_dissipation;
+    lam_.assign(eps4_ > 0.0 || eps4v_ > 0.0 ? N : 0, 0.0);
     eps4h_ = D > 1 ? prm.reference.horizontal_density_dissipation : 0.0;
     lamh_.assign(eps4h_ > 0.0 ? N : 0, 0.0);
     if constexpr (D > 1)
@@ -245,7 +246,7 @@ class ReferenceEngine {
     static_for<D>([&](auto a) {
       simd::store(q_[a].data() + i, -(cl.kappa * d<T, W, a>(st_.fields[Fi::T].data(), col, k)));
     });
-    if (eps4_ > 0.0)
+    if (eps4_ > 0.0 || eps4v_ > 0.0)
       simd::store(lam_.data() + i,
                   abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
                       sqrt(ls.c2));
@@ -406,6 +407,8 @@ class ReferenceEngine {
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
       if (eps4_ > 0.0) density_dissipation(col.base, dt);
+      if (eps4v_ > 0.0)
+        for (int f = Fi::u0; f <= Fi::T; ++f) vertical_dissipation(f, col.base, dt, eps4v_);
       if constexpr (D > 1)
         if (eps4h_ > 0.0) horizontal_density_dissipation(col, dt);
     }
@@ -444,17 +447,24 @@ class ReferenceEngine {
   /// mass; wall nodes untouched) is conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz;
   /// stable for Δt <= Δz/(8 ε₄ λ).
   void density_dissipation(std::size_t base, double dt) {
+    vertical_dissipation(Fi::n, base, dt, eps4_, eps4_walls_);
+  }
+
+  /// The fourth-difference dissipation along z of field f (coefficient eps) in the column
+  /// at `base`, added to its Euler update; with `walls`, also through the faces next to the
+  /// walls (the ghost closure below).
+  void vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls = false) {
     const int nz = grid_.nz();
-    const double c = dt * eps4_ / grid_.dz();
-    const double* x = st_.fields[Fi::n].data() + base;
+    const double c = dt * eps / grid_.dz();
+    const double* x = st_.fields[fi].data() + base;
     const double* l = lam_.data() + base;
     double* f = tmp1_.data() + base;  // f[k]: face k + 1/2
     f[0] = 0.0;
     f[nz - 2] = 0.0;
     for (int k = 1; k < nz - 2; ++k)
       f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
-    double* o = next_[Fi::n].data() + base;
-    if (eps4_walls_) {
+    double* o = next_[fi].data() + base;
+    if (walls) {
       // Ghost x_{-1} = x_1 - 2Δz x'_0 with the wall slope from the even nodes alone,
       // x'_0 = (-3x_0 + 4x_2 - x_4)/(4Δz): the odd-even mode looks constant to it, so for
       // that mode the face flux is the interior one (8 per unit amplitude), while it is
@@ -739,7 +749,7 @@ class ReferenceEngine {
   Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
   bool compact_ = false;
   bool eps4_walls_ = false;
-  double eps4_ = 0.0, eps4h_ = 0.0;
+  double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
   int threads_ = 0;

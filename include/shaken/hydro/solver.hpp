@@ -230,6 +230,8 @@ class Solver {
                   Bounds::closed);
     require_range("reference.horizontal_density_dissipation", r.horizontal_density_dissipation,
                   0.0, 0.25, Bounds::closed);
+    require_range("reference.velocity_temperature_dissipation",
+                  r.velocity_temperature_dissipation, 0.0, 0.25, Bounds::closed);
     require_range("reference.c_diffusive_compact", r.c_diffusive_compact, 0.0, 3.0 / 14.0,
                   Bounds::open_closed);
     require_positive("reference.c_advective", r.c_advective);
