@@ -56,6 +56,16 @@ static void BM_R_3d_production(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::Reference)->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::ReferenceScalar)->Arg(1)->UseRealTime();
 
+// The production columns cut to range(0) nodes (Lz = (nodes - 1) Δz): how much of the
+// per-node cost is the cache traffic of a tall grid (161 nodes: 20 MB less working set).
+static void BM_R_3d_height(benchmark::State& state) {
+  auto p = production<3>(1);
+  p.Lz = 0.25 * static_cast<double>(state.range(0) - 1);
+  Solver<3, model::Spheres> s(p);
+  run(state, s, 1.0);
+}
+BENCHMARK(BM_R_3d_height)->Arg(161)->Arg(1281)->UseRealTime();
+
 static void BM_R_3d_large(benchmark::State& state) {
   auto p = production<3>(static_cast<int>(state.range(0)));
   p.box = {128.0, 128.0};  // 64 x 64 columns
