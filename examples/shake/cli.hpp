@@ -65,19 +65,23 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
                 "scheme R: vertical fourth-difference dissipation eps4 of u and T in [0, 0.25] "
                 "(0 = off; docs/hydro.md)")
       ->capture_default_str();
+  c->add_option("--t-sensor-dissipation", h.t_sensor_dissipation,
+                "scheme R: kappa2 in [0, 0.5] of the sensor-switched second-difference "
+                "dissipation of T (0 = off; docs/hydro.md)")
+      ->capture_default_str();
   c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
       ->capture_default_str();
 }
 
 /// The scheme-R controls (`--renormalise-mass`, `--dissipation-at-walls`,
-/// `--horizontal-dissipation`, `--compact-diffusion`, `--ut-dissipation`) mean nothing to
-/// scheme M; given with `--scheme M` they are
+/// `--horizontal-dissipation`, `--compact-diffusion`, `--ut-dissipation`,
+/// `--t-sensor-dissipation`) mean nothing to scheme M; given with `--scheme M` they are
 /// refused rather than silently ignored.
 inline void refuse_reference_only_options(const CLI::App* c, const HydroOptions& h) {
   if (h.scheme != "M") return;
   for (const std::string name :
        {"renormalise-mass", "dissipation-at-walls", "horizontal-dissipation", "compact-diffusion",
-        "ut-dissipation"})
+        "ut-dissipation", "t-sensor-dissipation"})
     if (c->count("--" + name) > 0)
       throw shaken::InvalidParameter(name, c->get_option("--" + name)->as<std::string>(),
                                      "only with --scheme R (scheme M has no such control)");

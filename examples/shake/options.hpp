@@ -81,6 +81,9 @@ struct HydroOptions : PointOptions {
   /// scheme R: ε₄ of the vertical fourth-difference dissipation of u and T
   /// (ReferenceControls::velocity_temperature_dissipation; 0 = off, the default)
   double ut_dissipation = 0.0;
+  /// scheme R: κ₂ of the sensor-switched second-difference dissipation of T
+  /// (ReferenceControls::temperature_sensor_dissipation; 0 = off, the default)
+  double t_sensor_dissipation = 0.0;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -153,7 +156,8 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
             {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
             {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass},
             {"dissipation_at_walls", o.dissipation_at_walls},
-            {"compact_diffusion", o.compact_diffusion}, {"ut_dissipation", o.ut_dissipation}});
+            {"compact_diffusion", o.compact_diffusion}, {"ut_dissipation", o.ut_dissipation},
+            {"t_sensor_dissipation", o.t_sensor_dissipation}});
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
@@ -174,6 +178,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
   o.compact_diffusion = j.value("compact_diffusion", false);  // absent in older run.json files
   o.ut_dissipation = j.value("ut_dissipation", 0.0);
+  o.t_sensor_dissipation = j.value("t_sensor_dissipation", 0.0);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

@@ -120,6 +120,7 @@ inline HydroOptions resolve_hydro_options(const HydroOptions& given) {
   shaken::require_positive("lab_dz", o.lab_dz);
   shaken::require_range("horizontal-dissipation", o.horizontal_dissipation, 0.0, 0.25, shaken::Bounds::closed);
   shaken::require_range("ut-dissipation", o.ut_dissipation, 0.0, 0.25, shaken::Bounds::closed);
+  shaken::require_range("t-sensor-dissipation", o.t_sensor_dissipation, 0.0, 0.5, shaken::Bounds::closed);
   if (o.smoothing != "default" && o.smoothing != "on" && o.smoothing != "off")
     throw shaken::InvalidParameter("smoothing", o.smoothing, "default, on or off");
   return o;

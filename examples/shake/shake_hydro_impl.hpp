@@ -69,6 +69,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.reference.density_dissipation_at_walls = o.dissipation_at_walls;
   p.reference.compact_vertical_diffusion = o.compact_diffusion;
   p.reference.velocity_temperature_dissipation = o.ut_dissipation;
+  p.reference.temperature_sensor_dissipation = o.t_sensor_dissipation;
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
   p.threads = o.threads;

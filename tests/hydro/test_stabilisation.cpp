@@ -7,6 +7,7 @@
 // e = 1 (no cooling), g = 0, fixed Δt, smoothing and mass renormalisation off. For such a
 // mode every centred first difference vanishes, so no other term of the scheme acts on it:
 // the decay factor per step is exactly (1 - rate Δt) up to O(δ²) closure variations.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -155,6 +156,42 @@ TEST_CASE("the dissipation of u and T damps their 2dz modes at 16 eps4 lambda/dz
   }
 }
 
+// The sensor-switched dissipation of T (ReferenceControls::temperature_sensor_dissipation):
+// at a jump of T (1 -> 0.01, uniform n, at rest; the ideal gas, so that no heat conduction
+// acts and the first step changes T through the dissipation alone) the fourth difference
+// alone undershoots on the cold side (by ≈ c_s Δt ε₄/Δz ≈ 1.5e-6 here), while with the
+// sensor's second difference (κ₂ = 1/4) no node falls below the cold value.
+TEST_CASE("the sensor-switched dissipation of T does not undershoot at a jump; the fourth difference does") {
+  const int nodes_jump = 161, jump = 80;
+  std::vector<double> z, n, T, u;
+  for (int k = 0; k < nodes_jump; ++k) {
+    z.push_back(k * dz);
+    n.push_back(1.0);
+    T.push_back(k < jump ? 1.0 : 0.01);
+    u.push_back(0.0);
+  }
+  const auto min_T_after_one_step = [&](double kappa2) {
+    Params<1, model::IdealGas> p;
+    p.g = 0.0;
+    p.Lz = L;
+    p.dz = dz;
+    p.initial = InitialTable{z, n, T, u, false};
+    p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = dt;
+    p.reference.smoothing = false;
+    p.reference.renormalise_mass = false;
+    p.reference.velocity_temperature_dissipation = 1.0 / 32.0;
+    p.reference.temperature_sensor_dissipation = kappa2;
+    Solver<1, model::IdealGas> s(p);
+    s.step();
+    const auto h = s.profile();
+    return *std::min_element(h.T.begin(), h.T.end());
+  };
+  const double fourth = min_T_after_one_step(0.0), sensor = min_T_after_one_step(0.25);
+  MESSAGE("min T after one step: fourth difference " << fourth << ", with the sensor " << sensor);
+  CHECK(fourth < 0.01 - 1e-7);
+  CHECK(sensor >= 0.01);
+}
+
 TEST_CASE("without the dissipation the 2dz mode of n stays (no pressure feedback on a collocated grid)") {
   const double nu = 0.1, n0 = 6.0 * nu / pi;
   ReferenceColumn off(odd_even(Perturbed::n, n0, true, 0.0));
@@ -172,6 +209,11 @@ TEST_CASE("invalid stabilisation controls are refused") {
                        doctest::Contains("reference.velocity_temperature_dissipation"),
                        shaken::InvalidParameter);
   p.reference.velocity_temperature_dissipation = 0.0;
+  p.reference.temperature_sensor_dissipation = 0.6;
+  CHECK_THROWS_WITH_AS(ReferenceColumn{p},
+                       doctest::Contains("reference.temperature_sensor_dissipation"),
+                       shaken::InvalidParameter);
+  p.reference.temperature_sensor_dissipation = 0.0;
   p.reference.c_diffusive_compact = 0.5;
   CHECK_THROWS_WITH_AS(ReferenceColumn{p}, doctest::Contains("reference.c_diffusive_compact"),
                        shaken::InvalidParameter);

@@ -70,6 +70,10 @@ struct ReferenceControls {
   /// and the wide stencil does not damp them. An option for studying the negative-T
   /// clips; 0 = off (the default, [RC]). See docs/hydro.md.
   double velocity_temperature_dissipation = 0.0;
+  /// κ₂ of a sensor-switched second-difference dissipation of T (JST form, with
+  /// velocity_temperature_dissipation as κ₄): monotone where T has a 2Δz ripple or a jump.
+  /// 0 = off. See docs/hydro.md.
+  double temperature_sensor_dissipation = 0.0;
   /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
   /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
   /// lateral modes of n that the centred horizontal differences barely couple to ∇p

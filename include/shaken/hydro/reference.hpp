@@ -67,7 +67,8 @@ class ReferenceEngine {
     eps4_ = prm.reference.density_dissipation;
     eps4_walls_ = prm.reference.density_dissipation_at_walls;
     eps4v_ = prm.reference.velocity_temperature_dissipation;
-    lam_.assign(eps4_ > 0.0 || eps4v_ > 0.0 ? N : 0, 0.0);
+    eps2t_ = prm.reference.temperature_sensor_dissipation;
+    lam_.assign(eps4_ > 0.0 || eps4v_ > 0.0 || eps2t_ > 0.0 ? N : 0, 0.0);
     eps4h_ = D > 1 ? prm.reference.horizontal_density_dissipation : 0.0;
     lamh_.assign(eps4h_ > 0.0 ? N : 0, 0.0);
     if constexpr (D > 1)
@@ -246,7 +247,7 @@ class ReferenceEngine {
     static_for<D>([&](auto a) {
       simd::store(q_[a].data() + i, -(cl.kappa * d<T, W, a>(st_.fields[Fi::T].data(), col, k)));
     });
-    if (eps4_ > 0.0 || eps4v_ > 0.0)
+    if (eps4_ > 0.0 || eps4v_ > 0.0 || eps2t_ > 0.0)
       simd::store(lam_.data() + i,
                   abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
                       sqrt(ls.c2));
@@ -407,8 +408,12 @@ class ReferenceEngine {
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
       if (eps4_ > 0.0) density_dissipation(col.base, dt);
-      if (eps4v_ > 0.0)
-        for (int f = Fi::u0; f <= Fi::T; ++f) vertical_dissipation(f, col.base, dt, eps4v_);
+      if (eps4v_ > 0.0 || eps2t_ > 0.0) {
+        for (int f = Fi::u0; f < Fi::T; ++f)
+          if (eps4v_ > 0.0) vertical_dissipation(f, col.base, dt, eps4v_);
+        if (eps2t_ > 0.0) sensor_dissipation_T(col.base, dt);
+        else vertical_dissipation(Fi::T, col.base, dt, eps4v_);
+      }
       if constexpr (D > 1)
         if (eps4h_ > 0.0) horizontal_density_dissipation(col, dt);
     }
@@ -480,6 +485,32 @@ class ReferenceEngine {
       o[0] -= 2.0 * c * f[0];
       o[nz - 1] += 2.0 * c * f[t];
     }
+    for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
+  }
+
+  /// JST-type dissipation of T along z: face flux λ̄ [ε₄ (T_{k+2} − 3T_{k+1} + 3T_k − T_{k−1})
+  /// − ε₂ (T_{k+1} − T_k)] with ε₂ = κ₂ max(s_k, s_{k+1}), s_k = |T_{k+1} − 2T_k + T_{k−1}|/
+  /// (T_{k+1} + 2T_k + T_{k−1}) (≈ 1 on a 2Δz ripple or a jump, O(Δz²) where T is smooth)
+  /// and ε₄ = max(0, κ₄ − ε₂): monotone where the sensor fires, fourth order elsewhere.
+  void sensor_dissipation_T(std::size_t base, double dt) {
+    const int nz = grid_.nz();
+    const double c = dt / grid_.dz();
+    const double* x = st_.fields[Fi::T].data() + base;
+    const double* l = lam_.data() + base;
+    double* f = tmp1_.data() + base;
+    const auto sensor = [&](int k) {
+      const double den = x[k + 1] + 2.0 * x[k] + x[k - 1];
+      return den > 0.0 ? std::abs(x[k + 1] - 2.0 * x[k] + x[k - 1]) / den : 0.0;
+    };
+    f[0] = 0.0;
+    f[nz - 2] = 0.0;
+    for (int k = 1; k < nz - 2; ++k) {
+      const double e2 = eps2t_ * std::max(sensor(k), sensor(k + 1));
+      const double e4 = std::max(0.0, eps4v_ - e2);
+      f[k] = 0.5 * (l[k] + l[k + 1]) *
+             (e4 * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]) - e2 * (x[k + 1] - x[k]));
+    }
+    double* o = next_[Fi::T].data() + base;
     for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
   }
 
@@ -749,7 +780,7 @@ class ReferenceEngine {
   Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
   bool compact_ = false;
   bool eps4_walls_ = false;
-  double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0;
+  double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0, eps2t_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
   int threads_ = 0;

@@ -232,6 +232,8 @@ class Solver {
                   0.0, 0.25, Bounds::closed);
     require_range("reference.velocity_temperature_dissipation",
                   r.velocity_temperature_dissipation, 0.0, 0.25, Bounds::closed);
+    require_range("reference.temperature_sensor_dissipation", r.temperature_sensor_dissipation,
+                  0.0, 0.5, Bounds::closed);
     require_range("reference.c_diffusive_compact", r.c_diffusive_compact, 0.0, 3.0 / 14.0,
                   Bounds::open_closed);
     require_positive("reference.c_advective", r.c_advective);
