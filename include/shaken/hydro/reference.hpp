@@ -408,12 +408,10 @@ class ReferenceEngine {
         else node_b<double, decltype(w)::value>(col, k, dt, geff);
       });
       if (eps4_ > 0.0) density_dissipation(col.base, dt);
-      if (eps4v_ > 0.0 || eps2t_ > 0.0) {
-        for (int f = Fi::u0; f < Fi::T; ++f)
-          if (eps4v_ > 0.0) vertical_dissipation(f, col.base, dt, eps4v_);
-        if (eps2t_ > 0.0) sensor_dissipation_T(col.base, dt);
-        else vertical_dissipation(Fi::T, col.base, dt, eps4v_);
-      }
+      if (eps4v_ > 0.0)
+        for (int f = Fi::u0; f < Fi::T; ++f) vertical_dissipation(f, col.base, dt, eps4v_);
+      if (eps4v_ > 0.0 || eps2t_ > 0.0)
+        vertical_dissipation(Fi::T, col.base, dt, eps4v_, false, eps2t_);
       if constexpr (D > 1)
         if (eps4h_ > 0.0) horizontal_density_dissipation(col, dt);
     }
@@ -455,20 +453,41 @@ class ReferenceEngine {
     vertical_dissipation(Fi::n, base, dt, eps4_, eps4_walls_);
   }
 
-  /// The fourth-difference dissipation along z of field f (coefficient eps) in the column
+  /// The fourth-difference dissipation along z of field fi (coefficient eps) in the column
   /// at `base`, added to its Euler update; with `walls`, also through the faces next to the
-  /// walls (the ghost closure below).
-  void vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls = false) {
+  /// walls (the ghost closure below). With kappa2 > 0, the Jameson–Schmidt–Turkel switched
+  /// form instead (ReferenceControls::temperature_sensor_dissipation): face flux
+  /// λ̄ [ε₄ (X_{k+2} − 3X_{k+1} + 3X_k − X_{k−1}) − ε₂ (X_{k+1} − X_k)], ε₂ = κ₂ max(s_k,
+  /// s_{k+1}), s_k = |X_{k+1} − 2X_k + X_{k−1}|/(X_{k+1} + 2X_k + X_{k−1}) (≈ 1 on a 2Δz
+  /// ripple or a jump of a positive field, O(Δz²) where it is smooth), ε₄ = max(0, eps − ε₂):
+  /// monotone where the sensor fires, the fourth difference elsewhere.
+  void vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls = false,
+                            double kappa2 = 0.0) {
     const int nz = grid_.nz();
-    const double c = dt * eps / grid_.dz();
     const double* x = st_.fields[fi].data() + base;
     const double* l = lam_.data() + base;
     double* f = tmp1_.data() + base;  // f[k]: face k + 1/2
     f[0] = 0.0;
     f[nz - 2] = 0.0;
+    double* o = next_[fi].data() + base;
+    if (kappa2 > 0.0) {
+      const auto sensor = [&](int k) {
+        const double den = x[k + 1] + 2.0 * x[k] + x[k - 1];
+        return den > 0.0 ? std::abs(x[k + 1] - 2.0 * x[k] + x[k - 1]) / den : 0.0;
+      };
+      for (int k = 1; k < nz - 2; ++k) {
+        const double e2 = kappa2 * std::max(sensor(k), sensor(k + 1));
+        const double e4 = std::max(0.0, eps - e2);
+        f[k] = 0.5 * (l[k] + l[k + 1]) *
+               (e4 * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]) - e2 * (x[k + 1] - x[k]));
+      }
+      const double c = dt / grid_.dz();
+      for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
+      return;
+    }
+    const double c = dt * eps / grid_.dz();
     for (int k = 1; k < nz - 2; ++k)
       f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
-    double* o = next_[fi].data() + base;
     if (walls) {
       // Ghost x_{-1} = x_1 - 2Δz x'_0 with the wall slope from the even nodes alone,
       // x'_0 = (-3x_0 + 4x_2 - x_4)/(4Δz): the odd-even mode looks constant to it, so for
@@ -485,32 +504,6 @@ class ReferenceEngine {
       o[0] -= 2.0 * c * f[0];
       o[nz - 1] += 2.0 * c * f[t];
     }
-    for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
-  }
-
-  /// JST-type dissipation of T along z: face flux λ̄ [ε₄ (T_{k+2} − 3T_{k+1} + 3T_k − T_{k−1})
-  /// − ε₂ (T_{k+1} − T_k)] with ε₂ = κ₂ max(s_k, s_{k+1}), s_k = |T_{k+1} − 2T_k + T_{k−1}|/
-  /// (T_{k+1} + 2T_k + T_{k−1}) (≈ 1 on a 2Δz ripple or a jump, O(Δz²) where T is smooth)
-  /// and ε₄ = max(0, κ₄ − ε₂): monotone where the sensor fires, fourth order elsewhere.
-  void sensor_dissipation_T(std::size_t base, double dt) {
-    const int nz = grid_.nz();
-    const double c = dt / grid_.dz();
-    const double* x = st_.fields[Fi::T].data() + base;
-    const double* l = lam_.data() + base;
-    double* f = tmp1_.data() + base;
-    const auto sensor = [&](int k) {
-      const double den = x[k + 1] + 2.0 * x[k] + x[k - 1];
-      return den > 0.0 ? std::abs(x[k + 1] - 2.0 * x[k] + x[k - 1]) / den : 0.0;
-    };
-    f[0] = 0.0;
-    f[nz - 2] = 0.0;
-    for (int k = 1; k < nz - 2; ++k) {
-      const double e2 = eps2t_ * std::max(sensor(k), sensor(k + 1));
-      const double e4 = std::max(0.0, eps4v_ - e2);
-      f[k] = 0.5 * (l[k] + l[k + 1]) *
-             (e4 * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]) - e2 * (x[k + 1] - x[k]));
-    }
-    double* o = next_[Fi::T].data() + base;
     for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
   }
 
