@@ -73,8 +73,8 @@ struct HydroOptions : PointOptions {
   /// equation's mass drift is left in the run, reported in the manifest)
   bool renormalise_mass = true;
   /// scheme R: the vertical density dissipation also through the faces next to the walls
-  /// (ReferenceControls::density_dissipation_at_walls)
-  bool dissipation_at_walls = false;
+  /// (ReferenceControls::density_dissipation_at_walls; on by default)
+  bool dissipation_at_walls = true;
   /// scheme R: compact vertical second-order terms (ReferenceControls::
   /// compact_vertical_diffusion; off = [RC]'s wide stencil)
   bool compact_diffusion = false;
@@ -82,8 +82,8 @@ struct HydroOptions : PointOptions {
   /// (ReferenceControls::velocity_temperature_dissipation; 0 = off, the default)
   double ut_dissipation = 0.0;
   /// scheme R: κ₂ of the sensor-switched second-difference dissipation of T
-  /// (ReferenceControls::temperature_sensor_dissipation; 0 = off, the default)
-  double t_sensor_dissipation = 0.0;
+  /// (ReferenceControls::temperature_sensor_dissipation; 0 = off, default 0.25)
+  double t_sensor_dissipation = 0.25;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
@@ -176,7 +176,8 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   j.at("smoothing").get_to(o.smoothing);
   j.at("renormalise_mass").get_to(o.renormalise_mass);
   j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
-  o.compact_diffusion = j.value("compact_diffusion", false);  // absent in older run.json files
+  // Absent in run.json files written before these controls existed; those runs had them off.
+  o.compact_diffusion = j.value("compact_diffusion", false);
   o.ut_dissipation = j.value("ut_dissipation", 0.0);
   o.t_sensor_dissipation = j.value("t_sensor_dissipation", 0.0);
 }

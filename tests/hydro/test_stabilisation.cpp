@@ -26,9 +26,12 @@ constexpr int nodes = 161;
 enum class Perturbed { n, T, uz };
 
 /// A column at rest on [0, L] with the profiles given at z_k = k h (g = 0, e = 1, fixed Δt,
-/// no smoothing or mass renormalisation).
-Params<1, model::Spheres> column(double h, const std::vector<double>& n, const std::vector<double>& T,
-                                 const std::vector<double>& u, bool compact, double eps4) {
+/// no smoothing or mass renormalisation, and none of the default stabilisation beyond the
+/// density dissipation eps4: no wall closure, no switched T dissipation; a test that
+/// studies one of them switches it on).
+Params<1, model::Spheres> column(double h, const std::vector<double>& n,
+                                 const std::vector<double>& T, const std::vector<double>& u,
+                                 bool compact, double eps4) {
   std::vector<double> z;
   for (std::size_t k = 0; k < n.size(); ++k) z.push_back(static_cast<double>(k) * h);
   Params<1, model::Spheres> p;
@@ -42,6 +45,8 @@ Params<1, model::Spheres> column(double h, const std::vector<double>& n, const s
   p.reference.renormalise_mass = false;
   p.reference.compact_vertical_diffusion = compact;
   p.reference.density_dissipation = eps4;
+  p.reference.density_dissipation_at_walls = false;
+  p.reference.temperature_sensor_dissipation = 0.0;
   return p;
 }
 
@@ -246,7 +251,9 @@ TEST_CASE("density dissipation at the walls: the wall nodes decay like the inter
       const bool wall = k == 0 || k == last;
       // the faces next to the wall carry flux only with the closure, so without it the
       // wall node is untouched and its neighbour sees one face: 1 - 8 c instead of 1 - 16 c
-      const double expect = walls ? factor : (wall ? 1.0 : (k == 1 || k == last - 1 ? 0.5 * (1.0 + factor) : factor));
+      const bool next_to_wall = k == 1 || k == last - 1;
+      const double expect =
+          walls ? factor : (wall ? 1.0 : (next_to_wall ? 0.5 * (1.0 + factor) : factor));
       CHECK(ratio == doctest::Approx(expect).epsilon(1e-6));
     }
     CHECK(std::abs(s.column_mass() / m0 - 1.0) < 1e-14);
@@ -265,7 +272,8 @@ TEST_CASE("density dissipation at the walls: a smooth sloped profile sees an O(d
   std::vector<double> rate;
   for (const double h : {0.25, 0.125}) {
     const int count = static_cast<int>(std::lround(L / h)) + 1;
-    std::vector<double> n, T(static_cast<std::size_t>(count), 1.0), u(static_cast<std::size_t>(count), 0.0);
+    const auto size = static_cast<std::size_t>(count);
+    std::vector<double> n, T(size, 1.0), u(size, 0.0);
     for (int k = 0; k < count; ++k) n.push_back(na * std::exp(-k * h / H));
     auto p = column(h, n, T, u, false, eps4);
     p.reference.density_dissipation_at_walls = true;

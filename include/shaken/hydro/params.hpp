@@ -58,11 +58,12 @@ struct ReferenceControls {
   /// n_{-1} = n_1 - 2Δz n'_0 (n'_0 from the even nodes 0, 2, 4) and the half control volume
   /// of the wall node: the odd–even pattern at the wall (which faults runs at Δz = 0.125,
   /// S = 50, low Γ) is then damped like the interior one, and a smooth sloped profile (the
-  /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. Not the default:
-  /// on the production grid Δz = 0.25 it makes S = 50, Γ = 2.84 clip a negative T once per
-  /// cycle (255 steps in 250 cycles instead of 12). false = the faces next to the walls
-  /// carry no flux (the default; the reproduction uses it). See docs/hydro.md.
-  bool density_dissipation_at_walls = false;
+  /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. The default, with
+  /// temperature_sensor_dissipation: alone, on the production grid Δz = 0.25 it makes
+  /// S = 50, Γ = 2.84 clip a negative T once per cycle (255 steps in 250 cycles), which the
+  /// sensor-switched T dissipation removes (5 steps, all in the start-up). false = the
+  /// faces next to the walls carry no flux ([RC]). See docs/hydro.md.
+  bool density_dissipation_at_walls = true;
   /// The same vertical dissipation applied to the primitive u_a and T (ε₄ of their own;
   /// faces next to the walls carry none, the wall nodes are set by the boundary
   /// conditions). Under compression (∂_z u_z < 0) the odd–even modes of u_z and T grow
@@ -72,8 +73,9 @@ struct ReferenceControls {
   double velocity_temperature_dissipation = 0.0;
   /// κ₂ of a sensor-switched second-difference dissipation of T (JST form, with
   /// velocity_temperature_dissipation as κ₄): monotone where T has a 2Δz ripple or a jump.
-  /// 0 = off. See docs/hydro.md.
-  double temperature_sensor_dissipation = 0.0;
+  /// 0 = off ([RC]); the default 0.25 removes the negative-T clips of the 2Δz ripple at
+  /// steep T fronts. See docs/hydro.md.
+  double temperature_sensor_dissipation = 0.25;
   /// The same dissipation of n along each horizontal axis of a 2-D/3-D grid, with
   /// λ = max_a |u_a| + c_s over the horizontal components: it removes the near-Nyquist
   /// lateral modes of n that the centred horizontal differences barely couple to ∇p
