@@ -13,7 +13,8 @@
 // fourth-difference density dissipation (docs/hydro.md, "The odd-even (2Δz) mode"): the
 // 2Δz ripple of n ran away and the mass left [M/2, 2M]. With it: no fault and 1 emergency
 // smoothing in 250 cycles (≈ 1.3 per cycle before). Bound: fewer than one negative-T step
-// per 10 cycles (measured S = 8: 1; S = 50: 15, all in the first 50 cycles).
+// per 10 cycles (measured with scheme R's default, the wall closure and the switched T
+// dissipation: S = 8: 0; S = 50: 4; in [RC]'s form 1 and 15, the closure alone 255 at S = 50).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
