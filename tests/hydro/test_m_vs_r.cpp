@@ -124,9 +124,10 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 
 // physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
 // by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
-// Known failure, kept visible: scheme R's z̄_max moves by 0.275σ (5.768 -> 6.043; with the
-// optional wall closure of the density dissipation 5.771 -> 6.042; 0.29σ before the
-// density dissipation), while max |Δν| = 0.018 meets its criterion. Marked should_fail (not
+// Known failure, kept visible: scheme R's z̄_max moves by 0.275σ (default, with the wall
+// closure and the switched T dissipation: 5.767 -> 6.042; [RC]'s form 5.768 -> 6.043; the
+// wall closure alone 5.771 -> 6.042; 0.29σ before the density dissipation), while
+// max |Δν| = 0.018 meets its criterion. Marked should_fail (not
 // may_fail): the suite turns red when the failure goes away, so the marker cannot outlive
 // the problem. (A first, mirror-ghost wall closure passed this test at 0.243σ, but only
 // through an O(1) error at the wall node that does not vanish with Δz; it failed
@@ -138,10 +139,11 @@ TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_
 // The failure above is the size of R's error constant, not a lack of convergence: on three
 // grids z̄_max converges at second order, as a centred scheme should (first-order terms,
 // e.g. a smoothing whose strength does not fall with Δz, would give an observed order near
-// 1). Measured (cycles 50-100): 5.768, 6.043, 6.106 for Δz = 0.25, 0.125, 0.0625, observed
-// order log2(0.275/0.063) = 2.1, Richardson error of Δz = 0.25 ≈ 0.36σ, of Δz = 0.125
-// ≈ 0.08σ; the §6.12 criterion holds one level finer (0.125 -> 0.0625: 0.063σ, max |Δν|
-// 0.0039). With the wall closure: 5.771, 6.042, 6.106, order 2.08. See docs/hydro.md.
+// 1). Measured (cycles 50-100, default controls): 5.767, 6.042, 6.106 for Δz = 0.25, 0.125,
+// 0.0625, observed order log2(0.275/0.064) = 2.1, Richardson error of Δz = 0.25 ≈ 0.36σ,
+// of Δz = 0.125 ≈ 0.08σ; the §6.12 criterion holds one level finer (0.125 -> 0.0625:
+// 0.064σ, max |Δν| 0.0039). [RC]'s form: 5.768, 6.043, 6.106; the wall closure alone:
+// 5.771, 6.042, 6.106, order 2.08. See docs/hydro.md.
 TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;

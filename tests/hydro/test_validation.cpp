@@ -58,13 +58,14 @@ double stress_balance(double S, double Gamma, double dz, int transient, int samp
 // Scheme R does not conserve momentum exactly (primitive form, density floor, mass
 // renormalisation, and the density dissipation moves mass but not momentum). At Γ = 56.5
 // on the default grid the imbalance is +3.5 % (+2.0 % without the density dissipation; the
-// floored gas falls ~300σ onto the layer; +0.85 % at Δz = 0.125, -0.3 % in a 40σ column);
+// floored gas falls ~300σ onto the layer; +0.88 % at Δz = 0.125, -0.3 % in a 40σ column);
 // it is measured and reported here but asserted only where scheme R meets the 1 %
-// criterion (Γ = 5.68: +0.72 %).
+// criterion (Γ = 5.68: +0.71 %). Measured with the default controls (wall closure and
+// switched T dissipation): 1.0071, 1.0088, 1.0352.
 TEST_CASE("cycle-averaged stress balance at the plate: <Pi(plate)> - <Pi(ceiling)> = M g") {
   CHECK(std::abs(stress_balance(8.0, 5.68, 0.25, 30, 100) - 1.0) < 0.01);
   CHECK(std::abs(stress_balance(8.0, 56.5, 0.125, 50, 100) - 1.0) < 0.01);
-  stress_balance(8.0, 56.5, 0.25, 50, 100);  // measured only: known +2 % deviation, see above
+  stress_balance(8.0, 56.5, 0.25, 50, 100);  // measured only: known +3.5 % deviation, above
 }
 
 // Hydrostatics (a) (physics.md §6.9) for scheme M, on the grids of scheme R's test in

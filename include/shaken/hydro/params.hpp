@@ -38,7 +38,9 @@ struct InitialTable {
 using Initial = std::variant<InitialLayer, InitialUniform, InitialTable>;
 
 /// Controls of the reference scheme (R): the adaptive Euler step of §4.3 and the
-/// stabilisation of §4.4. Defaults are [RC]'s values.
+/// stabilisation of §4.4. Defaults are [RC]'s values, except the added stabilisation
+/// (density dissipation, its wall closure, the switched T dissipation, the horizontal
+/// density dissipation), whose comments name the [RC] setting (0 or false).
 struct ReferenceControls {
   double dt_initial = 1e-5;
   double dt_min = 1e-5;      ///< lower clamp of the target
@@ -61,8 +63,8 @@ struct ReferenceControls {
   /// hydrostatic one) sees an O(Δz²) wall-node rate, as in the interior. The default, with
   /// temperature_sensor_dissipation: alone, on the production grid Δz = 0.25 it makes
   /// S = 50, Γ = 2.84 clip a negative T once per cycle (255 steps in 250 cycles), which the
-  /// sensor-switched T dissipation removes (5 steps, all in the start-up). false = the
-  /// faces next to the walls carry no flux ([RC]). See docs/hydro.md.
+  /// sensor-switched T dissipation removes (5 steps in 250 cycles). false = the faces next
+  /// to the walls carry no flux ([RC]). See docs/hydro.md.
   bool density_dissipation_at_walls = true;
   /// The same vertical dissipation applied to the primitive u_a and T (ε₄ of their own;
   /// faces next to the walls carry none, the wall nodes are set by the boundary

@@ -446,8 +446,9 @@ class ReferenceEngine {
 
   /// Fourth-difference dissipation of n along z (ReferenceControls::density_dissipation) in
   /// the column at `base`, added to its Euler update. Face fluxes d_{k+1/2} for
-  /// k = 1 ... nz-3; the faces next to the walls carry none, so Σ_k n_k (the trapezoid
-  /// mass; wall nodes untouched) is conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz;
+  /// k = 1 ... nz-3, and with ReferenceControls::density_dissipation_at_walls (the
+  /// default) also the faces next to the walls (vertical_dissipation's ghost closure);
+  /// either way the trapezoid mass is conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz;
   /// stable for Δt <= Δz/(8 ε₄ λ).
   void density_dissipation(std::size_t base, double dt) {
     vertical_dissipation(Fi::n, base, dt, eps4_, eps4_walls_);
