@@ -472,18 +472,31 @@ class ReferenceEngine {
     f[nz - 2] = 0.0;
     double* o = next_[fi].data() + base;
     if (kappa2 > 0.0) {
-      const auto sensor = [&](int k) {
+      // The sensor s_k of nodes 1 ... nz-2, once per node, into f[k]; then each face flux
+      // overwrites f[k] after reading s_k = f[k] and s_{k+1} = f[k+1] (not yet overwritten).
+      // 2X_k is exact, so the sensor has the same value batched or scalar, fused or not.
+      int k = 1;
+      if constexpr (Simd) {
+        for (; k + static_cast<int>(B::size) <= nz - 1; k += static_cast<int>(B::size)) {
+          const B xm = B::load_unaligned(x + k - 1), x0 = B::load_unaligned(x + k),
+                  xp = B::load_unaligned(x + k + 1);
+          const B den = xp + B(2.0) * x0 + xm, num = xsimd::abs(xp - B(2.0) * x0 + xm);
+          xsimd::select(den > B(0.0), num / den, B(0.0)).store_unaligned(f + k);
+        }
+      }
+      for (; k < nz - 1; ++k) {
         const double den = x[k + 1] + 2.0 * x[k] + x[k - 1];
-        return den > 0.0 ? std::abs(x[k + 1] - 2.0 * x[k] + x[k - 1]) / den : 0.0;
-      };
-      for (int k = 1; k < nz - 2; ++k) {
-        const double e2 = kappa2 * std::max(sensor(k), sensor(k + 1));
+        f[k] = den > 0.0 ? std::abs(x[k + 1] - 2.0 * x[k] + x[k - 1]) / den : 0.0;
+      }
+      for (k = 1; k < nz - 2; ++k) {
+        const double e2 = kappa2 * std::max(f[k], f[k + 1]);
         const double e4 = std::max(0.0, eps - e2);
         f[k] = 0.5 * (l[k] + l[k + 1]) *
                (e4 * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]) - e2 * (x[k + 1] - x[k]));
       }
+      f[nz - 2] = 0.0;
       const double c = dt / grid_.dz();
-      for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
+      for (k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
       return;
     }
     const double c = dt * eps / grid_.dz();
