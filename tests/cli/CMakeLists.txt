@@ -88,13 +88,15 @@ foreach(_case "cycles;1e20;1;3;invalid parameter cycles = 1e\\+20: allowed an in
 endforeach()
 
 # Checkpoint and resume: a real signal to a real process, then --resume; the result
-# tables must be bit-identical to those of an uninterrupted run.
+# tables must be bit-identical to those of an uninterrupted run. The continuum cases run on
+# the paper's grid, --dz 0.25, for cost (the production Δz = 0.125 costs about 5x; what is
+# tested, checkpoint and resume, does not depend on the grid).
 add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro
-                 hydro --S 8 --Gamma 56.5 --transient 30 --cycles 20)
+                 hydro --S 8 --Gamma 56.5 --dz 0.25 --transient 30 --cycles 20)
 add_test(NAME "cli/resume after SIGTERM is bit-identical (3-D hydro, horizontal r.m.s. series)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro3
-                 hydro --grid-dim 3 --S 8 --Gamma 2.84 --Lx 6 --Ly 6 --Lz 20 --transient 2 --cycles 3)
+                 hydro --grid-dim 3 --S 8 --Gamma 2.84 --Lx 6 --Ly 6 --Lz 20 --dz 0.25 --transient 2 --cycles 3)
 add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> INT ${_tmp}/resume_md
                  md --S 8 --Gamma 28.3 --transient 30 --cycles 20)
@@ -109,7 +111,7 @@ add_test(NAME "cli/corrupt or mismatched checkpoints are refused"
 set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERTIES LABELS cli
                      TIMEOUT 300 PASS_REGULAR_EXPRESSION "corrupt: refused")
 # A run that faults: exit 1, the solver's reason and the last checkpoint, and on a grid finer
-# than the production one the known remedy (docs/hydro.md, known open problems). Scheme R on
+# than the paper's the known remedy (docs/hydro.md, known open problems). Scheme R on
 # dz = 0.125 at S = 50, Gamma = 2.84 without the wall closure (and without the switched T
 # dissipation, i.e. [RC]'s form; both are on by default) leaves [M/2, 2M] at f t = 1.14
 # (the 320-sigma column is needed: with Lz = 40 or 80 it does not fault). 6.5 s in the test

@@ -97,34 +97,36 @@ void compare(double Gamma, double dz_reference, double dz_muscl, int first, int 
   CHECK(std::abs(ar.zmax - am.zmax) < 0.25);
 }
 
-/// physics.md §6.12: the solver S on the default grid and with Δz halved to 0.125, sampled
-/// over cycles [first, first + cycles); z̄_max must change by < 0.25σ and ν by < 0.02.
+/// physics.md §6.12: the solver S on the grid p.dz and with Δz halved, sampled over cycles
+/// [first, first + cycles); z̄_max must change by < 0.25σ and ν by < 0.02.
 template <class S>
 void check_grid_step(const std::string& what, Params<1, model::Spheres> p, int first, int cycles) {
-  const double f = p.shaking->frequency;
+  const double f = p.shaking->frequency, dz = p.dz;
   S a(p);
-  p.dz = 0.125;
+  p.dz = dz / 2;
   S b(p);
   const Averages x = sample(a, f, first, cycles), y = sample(b, f, first, cycles);
   const double dnu = max_dnu(x, y);
-  MESSAGE(what << ", dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+  MESSAGE(what << ", dz " << dz << " -> " << dz / 2 << ": zmax " << x.zmax << " -> " << y.zmax
           << ", max |d nu| (Z <= 40) = " << dnu);
   CHECK(std::abs(x.zmax - y.zmax) < 0.25);
   CHECK(dnu < 0.02);
 }
 }  // namespace
 
-// On the default grid scheme R itself is not converged at Γ = 56.5: halving Δz moves its
-// z̄_max from 5.77 to 6.04 (physics.md §6.12 asks for < 0.25). M at Δz = 0.25 gives 6.13
-// and is compared with R at Δz = 0.125 (measured: Δν 0.008, Δz̄_max 0.09; before the
-// density dissipation of R: Δν 0.013, Δz̄_max 0.17).
+// Scheme R on its production grid, Δz = 0.125 (on the paper's 0.25 it is not converged at
+// Γ = 56.5: halving Δz moves its z̄_max from 5.77 to 6.04, see below). M at Δz = 0.25
+// gives 6.13 (measured: Δν 0.008, Δz̄_max 0.09; before the density dissipation of R:
+// Δν 0.013, Δz̄_max 0.17).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
   compare(56.5, 0.125, 0.25, 50, 50);
 }
 
-// physics.md §6.12: halving Δz to 0.125 changes z̄_max by < 0.25σ and the time-averaged ν
-// by < 0.02 (S = 8, Γ = 56.5; cycles 50-100 sampled instead of 150-250, for cost).
-// Known failure, kept visible: scheme R's z̄_max moves by 0.275σ (default, with the wall
+// physics.md §6.12 as it is written: halving Δz from the paper's 0.25 to 0.125 changes
+// z̄_max by < 0.25σ and the time-averaged ν by < 0.02 (S = 8, Γ = 56.5; cycles 50-100
+// sampled instead of 150-250, for cost). This is why the production grid of scheme R is
+// Δz = 0.125 (the next test checks §6.12 there). Known failure on Δz = 0.25, kept
+// visible: scheme R's z̄_max moves by 0.275σ (default, with the wall
 // closure and the switched T dissipation: 5.767 -> 6.042; [RC]'s form 5.768 -> 6.043; the
 // wall closure alone 5.771 -> 6.042; 0.29σ before the density dissipation), while
 // max |Δν| = 0.018 meets its criterion. Marked should_fail (not
@@ -132,11 +134,13 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 // the problem. (A first, mirror-ghost wall closure passed this test at 0.243σ, but only
 // through an O(1) error at the wall node that does not vanish with Δz; it failed
 // hydrostatics (a), see docs/hydro.md.)
-TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_fail()) {
+TEST_CASE("grid convergence of scheme R on the paper's grid dz = 0.25, S = 8, Gamma = 56.5" *
+          doctest::should_fail()) {
   check_grid_step<ReferenceColumn>("scheme R", reference_params<1>(8.0, 56.5), 50, 50);
 }
 
-// The failure above is the size of R's error constant, not a lack of convergence: on three
+// physics.md §6.12 on scheme R's production grid: Δz = 0.125 halved to 0.0625. The failure
+// above is the size of R's error constant, not a lack of convergence: on three
 // grids z̄_max converges at second order, as a centred scheme should (first-order terms,
 // e.g. a smoothing whose strength does not fall with Δz, would give an observed order near
 // 1). Measured (cycles 50-100, default controls): 5.767, 6.042, 6.106 for Δz = 0.25, 0.125,
@@ -144,7 +148,8 @@ TEST_CASE("grid convergence of scheme R, S = 8, Gamma = 56.5" * doctest::should_
 // of Δz = 0.125 ≈ 0.08σ; the §6.12 criterion holds one level finer (0.125 -> 0.0625:
 // 0.064σ, max |Δν| 0.0039). [RC]'s form: 5.768, 6.043, 6.106; the wall closure alone:
 // 5.771, 6.042, 6.106, order 2.08. See docs/hydro.md.
-TEST_CASE("scheme R converges at second order, S = 8, Gamma = 56.5") {
+TEST_CASE("grid convergence of scheme R on its production grid dz = 0.125 (second order over "
+          "three grids), S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
   const double f = p.shaking->frequency;
   std::vector<Averages> r;
@@ -182,8 +187,8 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
 // 1.3 % over 130 cycles) moved M's z̄_max by only 0.005. Halving M's cells resolves the
 // plate layer: M at Δz = 0.125 gives ν = 0.189 in its first cell (above the layer's 0.184)
 // and z̄_max = 4.166 over cycles 30-40, against R 4.153 (Δz = 0.25) and 4.146 (Δz = 0.125,
-// R is converged here); max |Δν| 0.009. So the test compares R on its production grid with
-// M at Δz = 0.125, as the Γ = 56.5 case compares M with R at Δz = 0.125.
+// R is converged here); max |Δν| 0.009. So the test compares M at Δz = 0.125 with R on its
+// production grid, Δz = 0.125, as in the Γ = 56.5 case.
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68") {
-  compare(5.68, 0.25, 0.125, 20, 10);
+  compare(5.68, 0.125, 0.125, 20, 10);
 }

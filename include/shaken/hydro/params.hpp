@@ -121,6 +121,9 @@ struct Params {
   double g = 1.0;                 ///< gravity (g_eff = g + Γ g cos ωt)
   double column_mass = 4.7748;    ///< M = N/(Lx Ly) (σ⁻²)
   double Lz = 320.0;              ///< plate-to-ceiling distance
+  /// [RC]'s grid step (1281 nodes in 320σ), the grid physics.md §7.4 infers for the paper.
+  /// Scheme R is not converged there to §6.12's 0.25σ in z̄_max at S = 8, Γ = 56.5; the
+  /// reproduction (`shake`) uses 0.125, where it is (docs/hydro.md, "Grid step").
   double dz = 0.25;
   std::array<double, GridDim - 1> box = filled(22.0);
   std::array<double, GridDim - 1> dx = filled(2.0);
