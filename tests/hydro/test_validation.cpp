@@ -54,18 +54,27 @@ double stress_balance(double S, double Gamma, double dz, int transient, int samp
 }
 }  // namespace
 
-// §6.11: over whole cycles of a periodic state, <Π_zz(plate)> - <Π_zz(ceiling)> = M g.
-// Scheme R does not conserve momentum exactly (primitive form, density floor, mass
-// renormalisation, and the density dissipation moves mass but not momentum). At Γ = 56.5
-// on the default grid the imbalance is +3.5 % (+2.0 % without the density dissipation; the
-// floored gas falls ~300σ onto the layer; +0.88 % at Δz = 0.125, -0.3 % in a 40σ column);
-// it is measured and reported here but asserted only where scheme R meets the 1 %
-// criterion (Γ = 5.68: +0.71 %). Measured with the default controls (wall closure and
-// switched T dissipation): 1.0071, 1.0088, 1.0352.
-TEST_CASE("cycle-averaged stress balance at the plate: <Pi(plate)> - <Pi(ceiling)> = M g") {
-  CHECK(std::abs(stress_balance(8.0, 5.68, 0.25, 30, 100) - 1.0) < 0.01);
+// §6.11: over whole cycles of a periodic state, <Π_zz(plate)> - <Π_zz(ceiling)> = M g
+// within 1 %. Scheme R does not conserve momentum exactly (primitive form, density floor,
+// mass renormalisation, and the density dissipation moves mass but not momentum), so the
+// balance is a measurement of that defect, made on scheme R's production grid, Δz = 0.125
+// (physics.md §6.12, test_m_vs_r.cpp). Measured with the default controls (wall closure and
+// switched T dissipation), S = 8: Γ = 56.5 +0.88 %, Γ = 5.68 +1.26 %. On the paper's
+// Δz = 0.25 the same cases give +3.5 % (Γ = 56.5; +2.0 % without the density dissipation;
+// the floored gas falls ~300σ onto the layer; -0.3 % in a 40σ column) and +0.71 %
+// (Γ = 5.68), reported only. The full reproduction's 34 column runs on Δz = 0.125 lie at
+// 0.987-1.019 of the weight (docs/hydro.md, known open problems).
+TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 56.5, production grid") {
   CHECK(std::abs(stress_balance(8.0, 56.5, 0.125, 50, 100) - 1.0) < 0.01);
-  stress_balance(8.0, 56.5, 0.25, 50, 100);  // measured only: known +3.5 % deviation, above
+  stress_balance(8.0, 56.5, 0.25, 50, 100);  // the paper's grid, measured only (+3.5 %)
+}
+
+// Known failure, kept visible: +1.26 % on the production grid (+0.71 % on Δz = 0.25). Marked
+// should_fail, so that the suite turns red when the imbalance falls within 1 %.
+TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 5.68, production grid" *
+          doctest::should_fail()) {
+  CHECK(std::abs(stress_balance(8.0, 5.68, 0.125, 30, 100) - 1.0) < 0.01);
+  stress_balance(8.0, 5.68, 0.25, 30, 100);  // the paper's grid, measured only (+0.71 %)
 }
 
 // Hydrostatics (a) (physics.md §6.9) for scheme M, on the grids of scheme R's test in

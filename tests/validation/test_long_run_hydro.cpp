@@ -1,20 +1,23 @@
-// Long-run integrity of the continuum solver on the longest case of the study: the
-// reference column (scheme R), S = 50, Γ = 2.84, for its full 250 cycles (3911 time
-// units). Every cycle: all fields finite, T >= 0, n >= the density floor, and the column
-// mass held at M. Scheme R's continuity equation is not conservative; the renormalisation
-// of physics.md §4.4 restores M before every step, so the mass seen between steps differs
-// from M by one step's drift. §6.11 bounds the renormalised mass (1e-6, exact here by
-// construction); what can fail is the drift itself, and a run that is going unstable shows
-// it first (the solver aborts when the mass leaves [M/2, 2M]). Criterion: the mass at every
-// cycle boundary stays within 1e-4 M (measured on this case: 1.3e-6 M).
+// Long-run integrity of the continuum solver on the longest cases of the study, as `shake`
+// runs them: the reference column (scheme R) on its production grid Δz = 0.125 (physics.md
+// §6.12; docs/hydro.md, "Grid step"), Γ = 2.84, S = 50 and S = 8, for the full 250 cycles
+// (3911 and 755 time units), with the column mass and the output times of `shake` (M =
+// N/(L_x L_y) = 4.774793, 8 outputs per cycle). Every cycle: all fields finite, T >= 0,
+// n >= the density floor, and the column mass held at M. Scheme R's continuity equation is
+// not conservative; the renormalisation of physics.md §4.4 restores M before every step, so
+// the mass seen between steps differs from M by one step's drift. §6.11 bounds the
+// renormalised mass (1e-6, exact here by construction); what can fail is the drift itself,
+// and a run that is going unstable shows it first (the solver aborts when the mass leaves
+// [M/2, 2M]). Criterion: the mass at every cycle boundary stays within 1e-4 M.
 //
-// S = 8, Γ = 2.84 with the column mass and the output times of `shake` (M = N/(L_x L_y) =
-// 4.774793, 8 outputs per cycle) is the case that faulted at cycle 120 before the
-// fourth-difference density dissipation (docs/hydro.md, "The odd-even (2Δz) mode"): the
-// 2Δz ripple of n ran away and the mass left [M/2, 2M]. With it: no fault and 1 emergency
-// smoothing in 250 cycles (≈ 1.3 per cycle before). Bound: fewer than one negative-T step
-// per 10 cycles (measured with scheme R's default, the wall closure and the switched T
-// dissipation: S = 8: 0; S = 50: 4; in [RC]'s form 1 and 15, the closure alone 255 at S = 50).
+// S = 8, Γ = 2.84 is the case that faulted at cycle 120 before the fourth-difference
+// density dissipation (docs/hydro.md, "The odd-even (2Δz) mode"): the 2Δz ripple of n ran
+// away and the mass left [M/2, 2M]. S = 50, Γ = 2.84 on Δz = 0.125 faulted within two cycles
+// without the wall closure of that dissipation. Bound: fewer than one negative-T step per 10
+// cycles, over the whole run. Measured with scheme R's defaults: S = 50: 12 steps, all of them
+// in the first 30 cycles (worst mass error 2.7e-8 over those), S = 8: 0 (1.1e-7); on the
+// paper's Δz = 0.25 (one output per cycle, M = 4.7748) S = 50 had 4 (6.5e-7; in [RC]'s form
+// 15, the closure alone 255).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,15 +27,15 @@
 #include "shaken/hydro.hpp"
 
 namespace {
-void long_run(double S, double Gamma, double M, int outputs_per_cycle) {
+void long_run(double S, double Gamma, double M, int outputs_per_cycle, double dz, int cycles) {
   namespace hy = shaken::hydro;
   auto p = hy::reference_params<1>(S, Gamma);
   p.column_mass = M;
+  p.dz = dz;
   hy::ReferenceColumn col(p);
   const double f = p.shaking->frequency;
   double worst_mass = 0.0, min_T = 1e300, min_n = 1e300;
   bool finite = true;
-  const int cycles = 250;
   for (int j = 0; j <= cycles * outputs_per_cycle; ++j) {
     col.advance_to(static_cast<double>(j) / outputs_per_cycle / f);
     if (j == 0 || j % outputs_per_cycle != 0) continue;
@@ -45,7 +48,8 @@ void long_run(double S, double Gamma, double M, int outputs_per_cycle) {
     }
   }
   const auto& d = col.diagnostics();
-  MESSAGE("continuum long run S = " << S << ", Gamma = " << Gamma << ": " << col.steps()
+  MESSAGE("continuum long run S = " << S << ", Gamma = " << Gamma << ", dz = " << dz << ", "
+                                     << cycles << " cycles: " << col.steps()
                                      << " steps, worst mass error " << worst_mass << ", min T "
                                      << min_T << ", min n " << min_n << ", negative-T steps "
                                      << d.negative_T.count);
@@ -58,10 +62,10 @@ void long_run(double S, double Gamma, double M, int outputs_per_cycle) {
 }
 }  // namespace
 
-TEST_CASE("long run: continuum column S = 50, Gamma = 2.84, 250 cycles") {
-  long_run(50.0, 2.84, 4.7748, 1);
+TEST_CASE("long run: continuum column S = 50, Gamma = 2.84, 250 cycles, as shake runs it") {
+  long_run(50.0, 2.84, 4.774793, 8, 0.125, 250);
 }
 
 TEST_CASE("long run: continuum column S = 8, Gamma = 2.84, 250 cycles, as shake runs it") {
-  long_run(8.0, 2.84, 4.774793, 8);
+  long_run(8.0, 2.84, 4.774793, 8, 0.125, 250);
 }
