@@ -26,7 +26,7 @@ def main():
     args = sys.argv[1:]
     layer_only = "--layer-only" in args
     args = [a for a in args if a != "--layer-only"]
-    title = "3-D continuum (scheme R, 11 × 11 × 1281), Γ = 2.84: lateral structure"
+    title = "3-D continuum (scheme R, 11 × 11 columns), Γ = 2.84: lateral structure"
     if "--title" in args:
         i = args.index("--title")
         title = args[i + 1]

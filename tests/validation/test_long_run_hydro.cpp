@@ -1,7 +1,7 @@
 // Long-run integrity of the continuum solver on the longest cases of the study, as `shake`
 // runs them: the reference column (scheme R) on its production grid Δz = 0.125 (physics.md
 // §6.12; docs/hydro.md, "Grid step"), Γ = 2.84, S = 50 and S = 8, for the full 250 cycles
-// (3911 and 755 time units), with the column mass and the output times of `shake` (M =
+// (3911 and 1564 time units), with the column mass and the output times of `shake` (M =
 // N/(L_x L_y) = 4.774793, 8 outputs per cycle). Every cycle: all fields finite, T >= 0,
 // n >= the density floor, and the column mass held at M. Scheme R's continuity equation is
 // not conservative; the renormalisation of physics.md §4.4 restores M before every step, so
