@@ -8,13 +8,15 @@ target_link_libraries(shaken_test_main PUBLIC shaken::shaken doctest::doctest sh
 # shaken_add_tests(<name> LABEL <label> SOURCES <files...>)
 # One executable per library folder; ctest sees one test per doctest case, named
 # "<label>/<case>" and labelled <label> (use label `validation` for long physics runs).
+# shaken_add_tests(<exe> LABEL <label> [PROPERTIES <ctest properties>...] SOURCES <files>...)
 function(shaken_add_tests name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE shaken_test_main shaken::shaken doctest::doctest
                                         shaken_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
-  doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL})
+  doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL}
+                         ${ARG_PROPERTIES})
 endfunction()
 
 # Every public header compiles on its own (one generated translation unit per header).
