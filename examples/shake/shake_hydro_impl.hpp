@@ -148,7 +148,8 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       solver.advance_to(t);
     } catch (const hy::SolverFault& e) {
       // The one known cause on a grid finer than the paper's 0.25, the production 0.125 among
-      // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that only the wall closure damps.
+      // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that
+      // only the wall closure damps.
       const bool hint = o.scheme == "R" && o.dz < 0.25 && !o.dissipation_at_walls;
       throw std::runtime_error(
           std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
