@@ -72,7 +72,8 @@ TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 56.5, prod
 // Known failure, kept visible: +1.26 % on the production grid (+0.71 % on Δz = 0.25). Marked
 // should_fail, so that the suite turns red when the imbalance falls within 1 %. The excess is
 // the tall column's floored atmosphere: with Lz = 40 the same case gives 0.9975 (Δz = 0.125)
-// and 0.9933 (Δz = 0.25) of the weight (docs/hydro.md, known open problems).
+// and 0.9933 (Δz = 0.25) of the weight, and on Δz = 0.125 1.0025 at Lz = 80, 1.0077 at 160
+// (docs/hydro.md, known open problems).
 TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 5.68, production grid" *
           doctest::should_fail()) {
   CHECK(std::abs(stress_balance(8.0, 5.68, 0.125, 30, 100) - 1.0) < 0.01);
