@@ -5,8 +5,9 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs; about 23 minutes on 2 cores:
-#                             10 for steps 1-3, 13 for step 4)
+#   scripts/test.sh           all four (what CI runs; about 50 minutes on 2 cores, 3161 s
+#                             on 2026-12-14: step 1 5 min, step 2 25 min (its two 250-cycle
+#                             continuum runs 20 and 15 min), step 3 1 min, step 4 22 min)
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
