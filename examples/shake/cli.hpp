@@ -51,6 +51,9 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
   c->add_option("--smoothing", h.smoothing,
                 "low-density smoothing of u and T: default (R on, M off) | on | off")
       ->capture_default_str();
+  c->add_option("--conservative-smoothing", h.conservative_smoothing,
+                "scheme R: the smoothing of u in momentum-conserving flux form (1/0; 0 = [RC])")
+      ->capture_default_str();
   c->add_option("--renormalise-mass", h.renormalise_mass,
                 "scheme R: mass renormalisation of physics.md 4.4 (1/0)")
       ->capture_default_str();

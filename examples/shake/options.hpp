@@ -72,6 +72,9 @@ struct HydroOptions : PointOptions {
   /// low-density smoothing of u and T (physics.md §4.4): "default" (scheme R on, M off),
   /// "on" or "off" — a switch for studying what the stabilisation does
   std::string smoothing = "default";
+  /// scheme R: that smoothing of u in flux form, which conserves momentum
+  /// (ReferenceControls::momentum_conserving_smoothing; off = [RC]'s blend)
+  bool conservative_smoothing = true;
   /// scheme R: the §4.4 mass renormalisation (off: the non-conservative continuity
   /// equation's mass drift is left in the run, reported in the manifest)
   bool renormalise_mass = true;
@@ -157,7 +160,8 @@ inline void to_json(nlohmann::json& j, const HydroOptions& o) {
             {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
             {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
             {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
-            {"smoothing", o.smoothing}, {"renormalise_mass", o.renormalise_mass},
+            {"smoothing", o.smoothing}, {"conservative_smoothing", o.conservative_smoothing},
+            {"renormalise_mass", o.renormalise_mass},
             {"dissipation_at_walls", o.dissipation_at_walls},
             {"compact_diffusion", o.compact_diffusion}, {"ut_dissipation", o.ut_dissipation},
             {"t_sensor_dissipation", o.t_sensor_dissipation}});
@@ -183,6 +187,7 @@ inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   o.compact_diffusion = j.value("compact_diffusion", false);
   o.ut_dissipation = j.value("ut_dissipation", 0.0);
   o.t_sensor_dissipation = j.value("t_sensor_dissipation", 0.0);
+  o.conservative_smoothing = j.value("conservative_smoothing", false);
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

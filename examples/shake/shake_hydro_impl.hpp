@@ -65,6 +65,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.model.restitution_T_dependence = o.e_T;
   p.reference.horizontal_density_dissipation = o.horizontal_dissipation;
   if (o.smoothing != "default") p.reference.smoothing = p.muscl.smoothing = o.smoothing == "on";
+  p.reference.momentum_conserving_smoothing = o.conservative_smoothing;
   p.reference.renormalise_mass = o.renormalise_mass;
   p.reference.density_dissipation_at_walls = o.dissipation_at_walls;
   p.reference.compact_vertical_diffusion = o.compact_diffusion;

@@ -58,26 +58,20 @@ double stress_balance(double S, double Gamma, double dz, int transient, int samp
 // within 1 %. Scheme R does not conserve momentum exactly (primitive form, density floor,
 // mass renormalisation, and the density dissipation moves mass but not momentum), so the
 // balance is a measurement of that defect, made on scheme R's production grid, Δz = 0.125
-// (physics.md §6.12, test_m_vs_r.cpp). Measured with the default controls (wall closure and
-// switched T dissipation), S = 8: Γ = 56.5 +0.88 %, Γ = 5.68 +1.26 %. On the paper's
-// Δz = 0.25 the same cases give +3.5 % (Γ = 56.5; +2.0 % without the density dissipation;
-// the floored gas falls ~300σ onto the layer; -0.3 % in a 40σ column) and +0.71 %
-// (Γ = 5.68), reported only. The full reproduction's 34 column runs on Δz = 0.125 lie at
-// 0.987-1.019 of the weight (docs/hydro.md, known open problems).
+// (physics.md §6.12, test_m_vs_r.cpp). Measured with the default controls (wall closure,
+// switched T dissipation, the smoothing of u in flux form), S = 8: Γ = 56.5 +0.94 %,
+// Γ = 5.68 -0.04 %. With [RC]'s blend for the smoothing of u the latter was +1.26 %: the
+// momentum budget (test_momentum.cpp, docs/hydro.md "The low-density smoothing in flux
+// form") put all of the excess in that smoothing. On the paper's Δz = 0.25 the same cases
+// give +3.7 % (Γ = 56.5; the floored gas falls ~300σ onto the layer) and -0.33 %
+// (Γ = 5.68), reported only.
 TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 56.5, production grid") {
   CHECK(std::abs(stress_balance(8.0, 56.5, 0.125, 50, 100) - 1.0) < 0.01);
-  stress_balance(8.0, 56.5, 0.25, 50, 100);  // the paper's grid, measured only (+3.5 %)
+  stress_balance(8.0, 56.5, 0.25, 50, 100);  // the paper's grid, measured only (+3.7 %)
 }
 
-// Known failure, kept visible: +1.26 % on the production grid (+0.71 % on Δz = 0.25). Marked
-// should_fail, so that the suite turns red when the imbalance falls within 1 %. The excess is
-// the tall column's floored atmosphere: with Lz = 40 the same case gives 0.9975 (Δz = 0.125)
-// and 0.9933 (Δz = 0.25) of the weight, and on Δz = 0.125 1.0025 at Lz = 80, 1.0077 at 160
-// (docs/hydro.md, known open problems).
-TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 5.68, production grid" *
-          doctest::should_fail()) {
+TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 5.68, production grid") {
   CHECK(std::abs(stress_balance(8.0, 5.68, 0.125, 30, 100) - 1.0) < 0.01);
-  stress_balance(8.0, 5.68, 0.25, 30, 100);  // the paper's grid, measured only (+0.71 %)
 }
 
 // Hydrostatics (a) (physics.md §6.9) for scheme M, on the grids of scheme R's test in

@@ -104,6 +104,30 @@ struct Event {
   std::size_t first_cell = 0;  ///< linear index (see Grid)
 };
 
+/// Momentum budget of the column (scheme R, ReferenceControls::momentum_budget): each
+/// entry is the time integral of one contribution to dP/dt, P = <∫ n u_z dz> (the mean
+/// over columns of the trapezoid integral, plate frame), accumulated since the last
+/// reset. The exact balance is dP/dt = Π_zz(plate) - Π_zz(ceiling) - M g_eff(t), so over
+/// whole cycles of a periodic state
+///   walls + gravity + update + density_dissipation + other_dissipation + smoothing
+///     + smoothing_walls + renormalisation + emergency + floor = P(end) - P(start) ≈ 0,
+/// and the stabilisation terms (all but walls and gravity) are the momentum the scheme
+/// creates; §6.11's imbalance (walls + gravity)/(M g t) is minus their sum.
+struct MomentumBudget {
+  double walls = 0.0;            ///< ∫ (Π_zz(plate) - Π_zz(ceiling)) dt, pass A's stresses
+  double gravity = 0.0;          ///< -∫ M(t) g_eff(t) dt
+  double update = 0.0;           ///< the Euler update of the nodes minus walls + gravity
+  double density_dissipation = 0.0;  ///< the fourth-difference dissipation of n (u kept)
+  double other_dissipation = 0.0;    ///< the dissipations of u (and the horizontal one of n)
+  double smoothing = 0.0;        ///< low-density smoothing of u (0 in flux form, but for:)
+  double smoothing_walls = 0.0;  ///< u_z the flux form exchanges with the walls
+  double renormalisation = 0.0;  ///< mass renormalisation (n rescaled, u kept)
+  double emergency = 0.0;        ///< emergency smoothing after a negative-T clip
+  double floor = 0.0;            ///< density floor (mass created at the node's u)
+  double time = 0.0;             ///< length of the window
+  double start = 0.0;            ///< P at the start of the window
+};
+
 struct Diagnostics {
   Event non_finite;        ///< NaN or inf in a field: the run is dead
   int non_finite_field = -1;
@@ -114,6 +138,7 @@ struct Diagnostics {
   /// The three limits of the last step's Δt (scheme R: §4.3; scheme M: advective =
   /// sound-speed CFL limit); +inf when a limit does not apply.
   double dt_diffusive = 0.0, dt_advective = 0.0, dt_cooling = 0.0;
+  MomentumBudget momentum;  ///< filled by scheme R with ReferenceControls::momentum_budget
 };
 
 }  // namespace shaken::hydro

@@ -40,7 +40,8 @@ using Initial = std::variant<InitialLayer, InitialUniform, InitialTable>;
 /// Controls of the reference scheme (R): the adaptive Euler step of §4.3 and the
 /// stabilisation of §4.4. Defaults are [RC]'s values, except the added stabilisation
 /// (density dissipation, its wall closure, the switched T dissipation, the horizontal
-/// density dissipation), whose comments name the [RC] setting (0 or false).
+/// density dissipation) and the flux form of the smoothing of u, whose comments name the
+/// [RC] setting (0 or false).
 struct ReferenceControls {
   double dt_initial = 1e-5;
   double dt_min = 1e-5;      ///< lower clamp of the target
@@ -92,10 +93,20 @@ struct ReferenceControls {
   double c_advective = 0.02; ///< Δt_A = c Δ/max|u_a|
   double c_cooling = 0.3;    ///< Δt_γ = c/(γ₀ max G√T)
   bool smoothing = true;     ///< low-density smoothing s = exp(-200 n)
+  /// The smoothing of u in flux form (face weights min(n s)/3, see
+  /// ReferenceEngine::smooth_axis), which conserves the momentum Σ n u; false = [RC]'s
+  /// blend u + s (ū - u), which does not: in the 320σ column the dilute gas's velocities
+  /// drag the layer's surface, and the plate carries 1.26 % more than the weight at S = 8,
+  /// Γ = 5.68 (−0.04 % with the flux form). T keeps [RC]'s blend either way. See
+  /// docs/hydro.md.
+  bool momentum_conserving_smoothing = true;
   double smoothing_rate = 200.0;
   bool renormalise_mass = true;
   double density_floor = 1e-5;
   double temperature_clip = 1e-10;
+  /// Accumulate the column's momentum budget per stage in Diagnostics::momentum (a
+  /// diagnostic: seven extra passes over the grid per step; the solution is unchanged).
+  bool momentum_budget = false;
 };
 
 /// Controls of the finite-volume scheme (M).

@@ -75,6 +75,8 @@ class ReferenceEngine {
       for (auto& r : rz_) r.assign(compact_ ? N : 0, 0.0);
     tmp1_.assign(N, 0.0);
     s_.assign(N, 0.0);
+    a_.assign(prm.reference.momentum_conserving_smoothing ? N : 0, 0.0);
+    to_walls_.assign(cols_.size(), 0.0);
     for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
     hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
     cv_ = Model::cv(prm.model);
@@ -118,9 +120,19 @@ class ReferenceEngine {
     return w;
   }
 
+  /// Column momentum P = <∫ n u_z dz> (trapezoid, mean over columns), plate frame.
+  double momentum() const { return momentum(st_.fields); }
+  /// Zero the momentum budget (Diagnostics::momentum) and start a new window here.
+  void reset_momentum_budget() {
+    diag_.momentum = MomentumBudget{};
+    diag_.momentum.start = momentum();
+  }
+
   /// Rescale the density to the mass target with the §4.4 weight (used after the IC).
   void renormalise() { renormalise_mass(true); }
   void apply_boundary_conditions() { apply_bc(); }
+  /// The §4.4 low-density smoothing of u and T alone (step 1 of a step; for tests).
+  void smooth() { smooth_low_density(); }
 
   /// One time step, not beyond t_stop; geff(t) is the effective gravity. Returns the
   /// step used.
@@ -128,14 +140,34 @@ class ReferenceEngine {
   double step(double t_stop, const Gravity& gravity) {
     const double geff = gravity(st_.time);
     const auto& rc = prm_.reference;
+    // the momentum budget (a diagnostic): P before and after each stage
+    const bool budget = rc.momentum_budget;
+    MomentumBudget& mb = diag_.momentum;
+    double P = budget ? momentum(st_.fields) : 0.0;
+    const auto book = [&](double& entry, const std::array<Array, nf>& f) {
+      const double Pn = momentum(f);
+      entry += Pn - P;
+      P = Pn;
+    };
     // 1. low-density smoothing of u and T
     if (rc.smoothing) smooth_low_density();
     // 2. temperature positivity
     const bool negative = clip_temperature();
+    if (budget) {
+      double w = 0.0;  // what the flux form gave the walls, booked apart
+      if (rc.smoothing && rc.momentum_conserving_smoothing) {
+        for (double x : to_walls_) w += x;
+        w *= grid_.dz() / static_cast<double>(cols_.size());
+      }
+      mb.smoothing_walls -= w;
+      P -= w;
+      book(mb.smoothing, st_.fields);
+    }
     // 3. mass renormalisation
     if (rc.renormalise_mass) renormalise_mass(false);
     // 4. boundary conditions
     apply_bc();
+    if (budget) book(mb.renormalisation, st_.fields);
     // 5. closures, fluxes (pass A) and the time step
     Reductions red = pass_a();
     check_finite(red);
@@ -158,16 +190,33 @@ class ReferenceEngine {
       dt_used = t_stop - st_.time;
       land = true;
     }
-    accumulate_stress(dt_used);
-    // tendencies and the Euler update (pass B)
-    pass_b(dt_used, geff);
+    const double walls = accumulate_stress(dt_used);
+    // tendencies and the Euler update (pass B); for the budget in three sweeps (the
+    // dissipations read only the old state, so the result is the same)
+    if (!budget) {
+      pass_b(dt_used, geff, kAllParts);
+    } else {
+      const double wg = walls - dt_used * geff * column_mass();
+      mb.walls += walls;
+      mb.gravity += wg - walls;
+      mb.time += dt_used;
+      pass_b(dt_used, geff, kNodes);
+      P += wg;
+      book(mb.update, next_);
+      pass_b(dt_used, geff, kDensityDissipation);
+      book(mb.density_dissipation, next_);
+      pass_b(dt_used, geff, kOtherDissipation);
+      book(mb.other_dissipation, next_);
+    }
     // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
     if (negative) emergency_smoothing();
+    if (budget) book(mb.emergency, next_);
     // 7. density floor, then the boundary conditions again so that the stored state
     //    satisfies them (output, diagnostics)
     for (int f = 0; f < nf; ++f) std::swap(st_.fields[f], next_[f]);
     apply_density_floor();
     apply_bc();
+    if (budget) book(mb.floor, st_.fields);
     st_.time = land ? t_stop : st_.time + dt_used;
     ++st_.steps;
     return dt_used;
@@ -395,19 +444,34 @@ class ReferenceEngine {
                 t + tdt * ((src - divq) * inv_n * T(1.0 / cv_) - adv_T));
   }
 
+  double momentum(const std::array<Array, nf>& f) const {
+    const double* n = f[Fi::n].data();
+    const double* u = f[Fi::uz].data();
+    budget_.resize(grid_.size());
+    for (std::size_t i = 0; i < budget_.size(); ++i) budget_[i] = n[i] * u[i];
+    return column_integral(budget_.data());
+  }
+
+  // parts of pass B (a mask), for the momentum budget
+  static constexpr unsigned kNodes = 1, kDensityDissipation = 2, kOtherDissipation = 4,
+                            kAllParts = 7;
+
   /// The tendencies and the Euler update, column by column; the density dissipation of a
-  /// column follows its update while the column is in cache.
-  void pass_b(double dt, double geff) {
+  /// column follows its update while the column is in cache. `parts` selects the node
+  /// update and the dissipations (all, except for the momentum budget).
+  void pass_b(double dt, double geff, unsigned parts) {
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
     [[maybe_unused]] const int nt = threads_;
     SHAKEN_HYDRO_PRAGMA(omp parallel for schedule(static) if (nc > 1) num_threads(nt > 0 ? nt : omp_get_max_threads()))
     for (std::ptrdiff_t c = 0; c < nc; ++c) {
       const Column<D>& col = cols_[static_cast<std::size_t>(c)];
-      column_loop([&](auto w, std::size_t k, auto vec) {
-        if constexpr (decltype(vec)::value) node_b<B, decltype(w)::value>(col, k, dt, geff);
-        else node_b<double, decltype(w)::value>(col, k, dt, geff);
-      });
-      if (eps4_ > 0.0) density_dissipation(col.base, dt);
+      if (parts & kNodes)
+        column_loop([&](auto w, std::size_t k, auto vec) {
+          if constexpr (decltype(vec)::value) node_b<B, decltype(w)::value>(col, k, dt, geff);
+          else node_b<double, decltype(w)::value>(col, k, dt, geff);
+        });
+      if ((parts & kDensityDissipation) && eps4_ > 0.0) density_dissipation(col.base, dt);
+      if (!(parts & kOtherDissipation)) continue;
       if (eps4v_ > 0.0)
         for (int f = Fi::u0; f < Fi::T; ++f) vertical_dissipation(f, col.base, dt, eps4v_);
       if (eps4v_ > 0.0 || eps2t_ > 0.0)
@@ -561,7 +625,23 @@ class ReferenceEngine {
       // Per field: X̄ column by column (filter_column reads only X), blended into tmp1_,
       // and the arrays swapped.
       std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
-      for (int f = Fi::u0; f <= Fi::T; ++f) {
+      const bool conservative = prm_.reference.momentum_conserving_smoothing;
+      if (conservative) {
+        // a_i = n_i s_i / 3, then u along x, y, z in turn (smooth_axis)
+        SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+        for (std::ptrdiff_t c = 0; c < nc; ++c) {
+          const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+          const double* n = st_.fields[Fi::n].data();
+          for (int k = 0; k < nz; ++k) a_[b + k] = third * n[b + k] * s[b + k];
+        }
+        for (int f = Fi::u0; f < Fi::T; ++f)
+          for (int axis = 0; axis < D; ++axis) {
+            smooth_axis(f, axis);
+            SHAKEN_HYDRO_PRAGMA(omp single)
+            std::swap(st_.fields[f], tmp1_);
+          }
+      }
+      for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
         const double* x = st_.fields[f].data();
         double* o = tmp1_.data();
         SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
@@ -572,6 +652,64 @@ class ReferenceEngine {
         }
         SHAKEN_HYDRO_PRAGMA(omp single)
         std::swap(st_.fields[f], tmp1_);
+      }
+    }
+  }
+
+  /// One axis of the momentum-conserving low-density smoothing of field f
+  /// (ReferenceControls::momentum_conserving_smoothing), into tmp1_: with face weights
+  /// a_{i+1/2} = a of the face's thinner node (the smaller n), a_i = n_i s_i / 3,
+  ///   u_i <- u_i + [a_{i+1/2} (u_{i+1} - u_i) - a_{i-1/2} (u_i - u_{i-1})] / n_i.
+  /// Each face moves n u from one node to its neighbour, so Σ n u along every line is
+  /// unchanged, except what u_z gives to the walls. A node whose neighbours are denser is
+  /// smoothed exactly as by [RC]'s blend u + s (ū - u) (weight s_i/3 per face), and the
+  /// denser neighbours take up the momentum it gives away (weight a_thin/n_dense, small);
+  /// on a uniform n it is [RC]'s blend. A face's weight is at most n_i/3 for either of
+  /// its nodes, so node i's weights sum to at most 2/3: each stage is a convex average (no
+  /// new extrema). Along z the faces next to the walls carry u_z's exchange with the wall
+  /// node (u_z = 0 there; without it, and with min(a_i, a_{i+1}) as the face weight, a thin
+  /// node between the plate's dense gas and the layer is left undamped and its u_z grows
+  /// into the odd-even fault of docs/hydro.md, S = 50, Γ = 2.84 at f t = 1.05), and nothing
+  /// for the tangential components (free slip); the wall nodes are left to the boundary
+  /// conditions. Called inside the parallel region of smooth_low_density (orphaned
+  /// `omp for`).
+  void smooth_axis(int f, int axis) {
+    const int nz = grid_.nz();
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    const double* x = st_.fields[f].data();
+    const double* n = st_.fields[Fi::n].data();
+    const double* a = a_.data();
+    // the face's weight: a of its thinner node
+    const auto face = [n, a](std::size_t i, std::size_t j) { return n[i] <= n[j] ? a[i] : a[j]; };
+    double* o = tmp1_.data();
+    SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      const Column<D>& col = cols_[static_cast<std::size_t>(c)];
+      const std::size_t b = col.base;
+      if (axis == vz) {
+        // the faces next to the walls: u_z exchanges with the wall node (u_z = 0 there),
+        // the tangential components none (free slip)
+        const bool wall_faces = f == Fi::uz;
+        o[b] = x[b];
+        o[b + nz - 1] = x[b + nz - 1];
+        for (int k = 1; k < nz - 1; ++k) {
+          const std::size_t i = b + k;
+          const double fp =
+              (wall_faces || k + 1 < nz - 1) ? face(i, i + 1) * (x[i + 1] - x[i]) : 0.0;
+          const double fm =
+              (wall_faces || k - 1 > 0) ? face(i - 1, i) * (x[i] - x[i - 1]) : 0.0;
+          o[i] = x[i] + (fp - fm) / n[i];
+          if (wall_faces && k == 1) to_walls_[static_cast<std::size_t>(c)] = fm;
+          if (wall_faces && k == nz - 2) to_walls_[static_cast<std::size_t>(c)] -= fp;
+        }
+      } else if constexpr (D > 1) {
+        const std::size_t bp = col.plus[axis], bm = col.minus[axis];
+        for (int k = 0; k < nz; ++k) {
+          const std::size_t i = b + k, ip = bp + k, im = bm + k;
+          const double fp = face(i, ip) * (x[ip] - x[i]);
+          const double fm = face(im, i) * (x[i] - x[im]);
+          o[i] = x[i] + (fp - fm) / n[i];
+        }
       }
     }
   }
@@ -736,7 +874,8 @@ class ReferenceEngine {
     return cl.p - tzz;
   }
 
-  void accumulate_stress(double dt) {
+  /// Returns dt (Π_zz(plate) - Π_zz(ceiling)).
+  double accumulate_stress(double dt) {
     // Π_zz = p - τ_zz at the wall nodes, from pass A's arrays (state at the step start)
     const std::size_t top = static_cast<std::size_t>(grid_.nz() - 1);
     double pl = 0.0, ce = 0.0;
@@ -748,6 +887,7 @@ class ReferenceEngine {
     st_.plate_stress_integral += dt * pl / nc;
     st_.ceiling_stress_integral += dt * ce / nc;
     st_.stress_time += dt;
+    return dt * (pl - ce) / nc;
   }
 
   void check_finite(const Reductions& r) {
@@ -778,13 +918,15 @@ class ReferenceEngine {
   State<D> st_;
   Diagnostics diag_;
   std::array<Array, nf> next_;
-  Array p_, src_, tmp1_, s_;
+  Array p_, src_, tmp1_, s_, a_;
+  std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
   // compact vertical diffusion: coefficients and remainders of the vertical fluxes
   std::array<Array, D> cz_;
   std::array<Array, D> rz_;
-  Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
+  Array kap_, lam_, lamh_;
+  mutable Array budget_;  // n u_z for the momentum budget  // lamh_: λ_h of the horizontal density dissipation
   bool compact_ = false;
   bool eps4_walls_ = false;
   double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0, eps2t_ = 0.0;

@@ -158,6 +158,19 @@ class Solver {
     auto& s = engine_.state();
     s.plate_stress_integral = s.ceiling_stress_integral = s.stress_time = 0.0;
   }
+  /// Column momentum <∫ n u_z dz> in the plate frame (scheme R).
+  double momentum() const
+    requires requires(const Engine& e) { e.momentum(); }
+  {
+    return engine_.momentum();
+  }
+  /// Zero Diagnostics::momentum and start a new window (scheme R with
+  /// ReferenceControls::momentum_budget).
+  void reset_momentum_budget()
+    requires requires(Engine& e) { e.reset_momentum_budget(); }
+  {
+    engine_.reset_momentum_budget();
+  }
   const Diagnostics& diagnostics() const noexcept { return engine_.diagnostics(); }
   const Grid<GridDim>& grid() const noexcept { return engine_.grid(); }
   const ParamsType& params() const noexcept { return prm_; }
