@@ -119,8 +119,8 @@ TEST_CASE_TEMPLATE("the momentum-conserving smoothing makes no new extrema", G,
 
 TEST_CASE("on a uniform density the momentum-conserving smoothing is [RC]'s blend") {
   // 1-D, u_z: at every interior node (u_z exchanges with the wall nodes, where it is 0)
-  auto a = random_gas<1>(true, true, 5u);
-  auto b = random_gas<1>(false, true, 5u);
+  auto a = random_gas<1>(true, true, 5u, true);
+  auto b = random_gas<1>(false, true, 5u, true);
   a.engine().smooth();
   b.engine().smooth();
   using Fi = FieldIndex<1>;

@@ -60,7 +60,7 @@ double stress_balance(double S, double Gamma, double dz, int transient, int samp
 // balance is a measurement of that defect, made on scheme R's production grid, Δz = 0.125
 // (physics.md §6.12, test_m_vs_r.cpp). Measured with the default controls (wall closure,
 // switched T dissipation, the smoothing of u in flux form), S = 8: Γ = 56.5 +0.94 %,
-// Γ = 5.68 -0.04 %. With [RC]'s blend for the smoothing of u the latter was +1.26 %: the
+// Γ = 5.68 -0.05 %. With [RC]'s blend for the smoothing of u the latter was +1.26 %: the
 // momentum budget (test_momentum.cpp, docs/hydro.md "The low-density smoothing in flux
 // form") put all of the excess in that smoothing. On the paper's Δz = 0.25 the same cases
 // give +3.7 % (Γ = 56.5; the floored gas falls ~300σ onto the layer) and -0.33 %

@@ -97,7 +97,7 @@ struct ReferenceControls {
   /// ReferenceEngine::smooth_axis), which conserves the momentum Σ n u; false = [RC]'s
   /// blend u + s (ū - u), which does not: in the 320σ column the dilute gas's velocities
   /// drag the layer's surface, and the plate carries 1.26 % more than the weight at S = 8,
-  /// Γ = 5.68 (−0.04 % with the flux form). T keeps [RC]'s blend either way. See
+  /// Γ = 5.68 (−0.05 % with the flux form). T keeps [RC]'s blend either way. See
   /// docs/hydro.md.
   bool momentum_conserving_smoothing = true;
   double smoothing_rate = 200.0;
