@@ -113,12 +113,15 @@ set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERT
 # A run that faults: exit 1, the solver's reason and the last checkpoint, and on a grid finer
 # than the paper's the known remedy (docs/hydro.md, known open problems). Scheme R on
 # dz = 0.125 at S = 50, Gamma = 2.84 without the wall closure (and without the switched T
-# dissipation, i.e. [RC]'s form; both are on by default) leaves [M/2, 2M] at f t = 1.14
-# (the 320-sigma column is needed: with Lz = 40 or 80 it does not fault). 6.5 s in the test
-# build; label validation, so that it stays out of the sanitizer stage (about 50x slower).
+# dissipation and with the blend for the smoothing of u, i.e. [RC]'s form; all three are
+# the other way by default) leaves [M/2, 2M] at f t = 1.14 (the 320-sigma column is needed:
+# with Lz = 40 or 80 it does not fault; with the flux form of the smoothing of u it ran the
+# 3 cycles). 6.5 s in the test build; label validation, so that it stays out of the
+# sanitizer stage (about 50x slower).
 add_test(NAME "cli/a continuum fault names its cause, the checkpoint and the remedy"
          COMMAND ${_expect} 1 "continuum fault: .*column mass .* left \\[M/2, 2M\\].*last good checkpoint: .*needs --dissipation-at-walls 1"
                  $<TARGET_FILE:shake> hydro --S 50 --Gamma 2.84 --dz 0.125 --transient 2 --cycles 1
-                 --dissipation-at-walls 0 --t-sensor-dissipation 0 --out ${_tmp}/fault)
+                 --dissipation-at-walls 0 --t-sensor-dissipation 0 --conservative-smoothing 0
+                 --out ${_tmp}/fault)
 set_tests_properties("cli/a continuum fault names its cause, the checkpoint and the remedy"
                      PROPERTIES LABELS "cli;validation" TIMEOUT 300)
