@@ -59,12 +59,11 @@ double stress_balance(double S, double Gamma, double dz, int transient, int samp
 // mass renormalisation, and the density dissipation moves mass but not momentum), so the
 // balance is a measurement of that defect, made on scheme R's production grid, Δz = 0.125
 // (physics.md §6.12, test_m_vs_r.cpp). Measured with the default controls (wall closure,
-// switched T dissipation, the smoothing of u in flux form), S = 8: Γ = 56.5 +0.94 %,
+// switched T dissipation, the smoothing of u in flux form), S = 8: Γ = 56.5 +0.93 %,
 // Γ = 5.68 -0.05 %. With [RC]'s blend for the smoothing of u the latter was +1.26 %: the
 // momentum budget (test_momentum.cpp, docs/hydro.md "The low-density smoothing in flux
-// form") put all of the excess in that smoothing. On the paper's Δz = 0.25 the same cases
-// give +3.7 % (Γ = 56.5; the floored gas falls ~300σ onto the layer) and -0.33 %
-// (Γ = 5.68), reported only.
+// form") put all of the excess in that smoothing. On the paper's Δz = 0.25, Γ = 56.5 gives
+// +3.7 % (the floored gas falls ~300σ onto the layer), reported only.
 TEST_CASE("cycle-averaged stress balance at the plate, S = 8, Gamma = 56.5, production grid") {
   CHECK(std::abs(stress_balance(8.0, 56.5, 0.125, 50, 100) - 1.0) < 0.01);
   stress_balance(8.0, 56.5, 0.25, 50, 100);  // the paper's grid, measured only (+3.7 %)

@@ -14,8 +14,9 @@
 // density dissipation (docs/hydro.md, "The odd-even (2Δz) mode"): the 2Δz ripple of n ran
 // away and the mass left [M/2, 2M]. S = 50, Γ = 2.84 on Δz = 0.125 faulted within two cycles
 // without the wall closure of that dissipation. Bound: fewer than one negative-T step per 10
-// cycles, over the whole run. Measured with scheme R's defaults: S = 50: 12 steps, all of them
-// in the first 30 cycles (worst mass error 2.7e-8 over those), S = 8: 0 (1.1e-7); on the
+// cycles, over the whole run. Measured with scheme R's defaults: S = 50: 3 steps (worst mass
+// error 2.1e-8, min T 0.0074; with [RC]'s blend for the smoothing of u 12, all in the first
+// 30 cycles), S = 8: 0 (1.1e-7, min T 0.0089); on the
 // paper's Δz = 0.25 (one output per cycle, M = 4.7748) S = 50 had 4 (6.5e-7; in [RC]'s form
 // 15, the closure alone 255).
 #include <algorithm>
