@@ -51,6 +51,7 @@ shaken_cli_case(2 "invalid parameter compact-diffusion = 1: allowed only with --
 shaken_cli_case(2 "invalid parameter ut-dissipation = 0.03: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --ut-dissipation 0.03 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter ut-dissipation = 0.3: allowed \\[0, 0.25\\]" hydro --S 8 --Gamma 5 --ut-dissipation 0.3 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter t-sensor-dissipation = 0.25: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --t-sensor-dissipation 0.25 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter conservative-smoothing = 0: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --conservative-smoothing 0 --out ${_tmp}/a)
 # The command line itself: unknown options, malformed numbers, missing subcommand (CLI11: exit 1xx)
 shaken_cli_case(109 "The following argument was not expected: --frobnicate" md --S 8 --Gamma 5 --frobnicate)
 shaken_cli_case(104 "Could not convert: --Gamma = abc" md --S 8 --Gamma abc)
