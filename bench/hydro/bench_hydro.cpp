@@ -56,6 +56,23 @@ static void BM_R_3d_production(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::Reference)->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::ReferenceScalar)->Arg(1)->UseRealTime();
 
+// The same two cases with [RC]'s blend for the low-density smoothing of u instead of the
+// default momentum-conserving flux form (docs/hydro.md), to price the flux form.
+static void BM_R_column_rc_smoothing(benchmark::State& state) {
+  auto p = production<1>(1);
+  p.reference.momentum_conserving_smoothing = false;
+  Solver<1, model::Spheres> s(p);
+  run(state, s, 1.0);
+}
+BENCHMARK(BM_R_column_rc_smoothing);
+static void BM_R_3d_production_rc_smoothing(benchmark::State& state) {
+  auto p = production<3>(static_cast<int>(state.range(0)));
+  p.reference.momentum_conserving_smoothing = false;
+  Solver<3, model::Spheres> s(p);
+  run(state, s, 1.0);
+}
+BENCHMARK(BM_R_3d_production_rc_smoothing)->Arg(1)->Arg(2)->UseRealTime();
+
 // The production columns cut to range(0) nodes (Lz = (nodes - 1) Δz): how much of the
 // per-node cost is the cache traffic of a tall grid (161 nodes: 20 MB less working set).
 static void BM_R_3d_height(benchmark::State& state) {
