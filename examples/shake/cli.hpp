@@ -78,8 +78,8 @@ inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
 
 /// The scheme-R controls (`--renormalise-mass`, `--dissipation-at-walls`,
 /// `--horizontal-dissipation`, `--compact-diffusion`, `--ut-dissipation`,
-/// `--t-sensor-dissipation`, `--conservative-smoothing`) mean nothing to scheme M; given with `--scheme M` they are
-/// refused rather than silently ignored.
+/// `--t-sensor-dissipation`, `--conservative-smoothing`) mean nothing to scheme M; given
+/// with `--scheme M` they are refused rather than silently ignored.
 inline void refuse_reference_only_options(const CLI::App* c, const HydroOptions& h) {
   if (h.scheme != "M") return;
   for (const std::string name :

@@ -93,7 +93,7 @@ struct ReferenceControls {
   double c_advective = 0.02; ///< Δt_A = c Δ/max|u_a|
   double c_cooling = 0.3;    ///< Δt_γ = c/(γ₀ max G√T)
   bool smoothing = true;     ///< low-density smoothing s = exp(-200 n)
-  /// The smoothing of u in flux form (face weights min(n s)/3, see
+  /// The smoothing of u in flux form (face weight n s/3 of the face's thinner node, see
   /// ReferenceEngine::smooth_axis), which conserves the momentum Σ n u; false = [RC]'s
   /// blend u + s (ū - u), which does not: in the 320σ column the dilute gas's velocities
   /// drag the layer's surface, and the plate carries 1.26 % more than the weight at S = 8,

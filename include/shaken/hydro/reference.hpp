@@ -196,12 +196,12 @@ class ReferenceEngine {
     if (!budget) {
       pass_b(dt_used, geff, kAllParts);
     } else {
-      const double wg = walls - dt_used * geff * column_mass();
+      const double weight = -dt_used * geff * column_mass();
       mb.walls += walls;
-      mb.gravity += wg - walls;
+      mb.gravity += weight;
       mb.time += dt_used;
       pass_b(dt_used, geff, kNodes);
-      P += wg;
+      P += walls + weight;  // so that `update` is what the update adds beyond them
       book(mb.update, next_);
       pass_b(dt_used, geff, kDensityDissipation);
       book(mb.density_dissipation, next_);
