@@ -10,7 +10,7 @@ if(OpenMP_CXX_FOUND)  # the threaded scheme-R path against the one-thread path
 endif()
 shaken_add_tests(hydro_stabilisation_tests LABEL hydro SOURCES test_stabilisation.cpp test_filter.cpp)
 shaken_add_tests(hydro_horizontal_tests LABEL hydro SOURCES test_horizontal_dissipation.cpp)
-shaken_add_tests(hydro_momentum_tests LABEL hydro SOURCES test_momentum.cpp)
+shaken_add_tests(hydro_momentum_tests LABEL hydro SOURCES test_momentum.cpp test_smoothing_kernels.cpp)
 shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation.cpp)
 shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)
 shaken_add_tests(hydro_muscl_kernel_tests LABEL hydro SOURCES test_muscl_kernels.cpp)

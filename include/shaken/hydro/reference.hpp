@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "shaken/hydro/detail/common.hpp"
+#include "shaken/hydro/detail/smoothing.hpp"
 #include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
@@ -76,6 +77,7 @@ class ReferenceEngine {
     tmp1_.assign(N, 0.0);
     s_.assign(N, 0.0);
     a_.assign(prm.reference.momentum_conserving_smoothing ? N : 0, 0.0);
+    for (auto& u : su_) u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
     to_walls_.assign(cols_.size(), 0.0);
     for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
     hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
@@ -614,33 +616,22 @@ class ReferenceEngine {
     const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
     constexpr double third = 1.0 / 3.0;
     const double* s = s_.data();
+    const bool conservative = prm_.reference.momentum_conserving_smoothing;
     [[maybe_unused]] const int nt = nthreads();
     SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
       SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
       for (std::ptrdiff_t j = 0; j < nb; ++j) {
         const std::size_t b = static_cast<std::size_t>(j) * block;
-        exp_scaled(st_.fields[Fi::n].data() + b, -prm_.reference.smoothing_rate, s_.data() + b,
-                   std::min(block, N - b));
+        const std::size_t m = std::min(block, N - b);
+        const double* n = st_.fields[Fi::n].data() + b;
+        exp_scaled(n, -prm_.reference.smoothing_rate, s_.data() + b, m);
+        if (conservative)  // the flux form's a_i = n_i s_i / 3
+          for (std::size_t i = 0; i < m; ++i) a_[b + i] = third * n[i] * s[b + i];
       }
       // Per field: X̄ column by column (filter_column reads only X), blended into tmp1_,
       // and the arrays swapped.
       std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
-      const bool conservative = prm_.reference.momentum_conserving_smoothing;
-      if (conservative) {
-        // a_i = n_i s_i / 3, then u along x, y, z in turn (smooth_axis)
-        SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-        for (std::ptrdiff_t c = 0; c < nc; ++c) {
-          const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
-          const double* n = st_.fields[Fi::n].data();
-          for (int k = 0; k < nz; ++k) a_[b + k] = third * n[b + k] * s[b + k];
-        }
-        for (int f = Fi::u0; f < Fi::T; ++f)
-          for (int axis = 0; axis < D; ++axis) {
-            smooth_axis(f, axis);
-            SHAKEN_HYDRO_PRAGMA(omp single)
-            std::swap(st_.fields[f], tmp1_);
-          }
-      }
+      if (conservative) smooth_u_flux_form(h.data());
       for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
         const double* x = st_.fields[f].data();
         double* o = tmp1_.data();
@@ -656,60 +647,57 @@ class ReferenceEngine {
     }
   }
 
-  /// One axis of the momentum-conserving low-density smoothing of field f
-  /// (ReferenceControls::momentum_conserving_smoothing), into tmp1_: with face weights
-  /// a_{i+1/2} = a of the face's thinner node (the smaller n), a_i = n_i s_i / 3,
-  ///   u_i <- u_i + [a_{i+1/2} (u_{i+1} - u_i) - a_{i-1/2} (u_i - u_{i-1})] / n_i.
-  /// Each face moves n u from one node to its neighbour, so Σ n u along every line is
-  /// unchanged, except what u_z gives to the walls. A node whose neighbours are denser is
-  /// smoothed exactly as by [RC]'s blend u + s (ū - u) (weight s_i/3 per face), and the
-  /// denser neighbours take up the momentum it gives away (weight a_thin/n_dense, small);
-  /// on a uniform n it is [RC]'s blend. A face's weight is at most n_i/3 for either of
-  /// its nodes, so node i's weights sum to at most 2/3: each stage is a convex average (no
-  /// new extrema). Along z the faces next to the walls carry u_z's exchange with the wall
-  /// node (u_z = 0 there; without it, and with min(a_i, a_{i+1}) as the face weight, a thin
-  /// node between the plate's dense gas and the layer is left undamped and its u_z grows
-  /// into the odd-even fault of docs/hydro.md, S = 50, Γ = 2.84 at f t = 1.05), and nothing
-  /// for the tangential components (free slip); the wall nodes are left to the boundary
-  /// conditions. Called inside the parallel region of smooth_low_density (orphaned
-  /// `omp for`).
-  void smooth_axis(int f, int axis) {
+  /// The momentum-conserving low-density smoothing of u (ReferenceControls::
+  /// momentum_conserving_smoothing; kernels and formula in detail/smoothing.hpp), each
+  /// component along x, y, z in turn. The components are independent, so one sweep takes
+  /// all of them: along each horizontal axis from the fields into su_ (swapped back), the
+  /// last horizontal axis and z in the same column loop; along z in place. A node whose
+  /// neighbours are denser is smoothed exactly as by [RC]'s blend u + s (ū − u) (weight
+  /// s_i/3 per face), and the denser neighbours take up the momentum it gives away (weight
+  /// a_thin/n_dense, small); on a uniform n it is [RC]'s blend. A face's weight is at most
+  /// n_i/3 for either of its nodes, so node i's weights sum to at most 2/3: each stage is a
+  /// convex average (no new extrema). Along z the faces next to the walls carry u_z's
+  /// exchange with the wall node (u_z = 0 there; without it, and with min(a_i, a_{i+1}) as
+  /// the face weight, a thin node between the plate's dense gas and the layer is left
+  /// undamped and its u_z grows into the odd-even fault of docs/hydro.md, S = 50, Γ = 2.84
+  /// at f t = 1.05), and nothing for the tangential components (free slip); the wall nodes
+  /// are left to the boundary conditions. Called inside the parallel region of
+  /// smooth_low_density (orphaned `omp for`); F is nz values of the thread's scratch.
+  void smooth_u_flux_form(double* F) {
     const int nz = grid_.nz();
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-    const double* x = st_.fields[f].data();
     const double* n = st_.fields[Fi::n].data();
     const double* a = a_.data();
-    // the face's weight: a of its thinner node
-    const auto face = [n, a](std::size_t i, std::size_t j) { return n[i] <= n[j] ? a[i] : a[j]; };
-    double* o = tmp1_.data();
-    SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-    for (std::ptrdiff_t c = 0; c < nc; ++c) {
-      const Column<D>& col = cols_[static_cast<std::size_t>(c)];
-      const std::size_t b = col.base;
-      if (axis == vz) {
-        // the faces next to the walls: u_z exchanges with the wall node (u_z = 0 there),
-        // the tangential components none (free slip)
-        const bool wall_faces = f == Fi::uz;
-        o[b] = x[b];
-        o[b + nz - 1] = x[b + nz - 1];
-        for (int k = 1; k < nz - 1; ++k) {
-          const std::size_t i = b + k;
-          const double fp =
-              (wall_faces || k + 1 < nz - 1) ? face(i, i + 1) * (x[i + 1] - x[i]) : 0.0;
-          const double fm =
-              (wall_faces || k - 1 > 0) ? face(i - 1, i) * (x[i] - x[i - 1]) : 0.0;
-          o[i] = x[i] + (fp - fm) / n[i];
-          if (wall_faces && k == 1) to_walls_[static_cast<std::size_t>(c)] = fm;
-          if (wall_faces && k == nz - 2) to_walls_[static_cast<std::size_t>(c)] -= fp;
+    const auto along_z = [&](std::size_t c, int f, double* x) {
+      const double w = smooth_faces_along<Simd, Arch>(nz, n + cols_[c].base, a + cols_[c].base,
+                                                      x, f == vz, F);
+      if (f == vz) to_walls_[c] = w;
+    };
+    if constexpr (D == 1) {
+      for (int f = 0; f < D; ++f) along_z(0, f, st_.fields[Fi::u0 + f].data());
+    } else {
+      for (int axis = 0; axis < D - 1; ++axis) {
+        SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+        for (std::ptrdiff_t c = 0; c < nc; ++c) {
+          const std::size_t cc = static_cast<std::size_t>(c);
+          const Column<D>& col = cols_[cc];
+          const std::size_t b = col.base, bp = col.plus[axis], bm = col.minus[axis];
+          std::array<const double*, D> x0, xp, xm;
+          std::array<double*, D> o;
+          for (int f = 0; f < D; ++f) {
+            const double* x = st_.fields[Fi::u0 + f].data();
+            x0[f] = x + b;
+            xp[f] = x + bp;
+            xm[f] = x + bm;
+            o[f] = su_[f].data() + b;
+          }
+          smooth_faces_across<D, Simd, Arch>(nz, n + b, n + bp, n + bm, a + b, a + bp, a + bm,
+                                             x0, xp, xm, o);
+          if (axis == D - 2)
+            for (int f = 0; f < D; ++f) along_z(cc, f, o[f]);
         }
-      } else if constexpr (D > 1) {
-        const std::size_t bp = col.plus[axis], bm = col.minus[axis];
-        for (int k = 0; k < nz; ++k) {
-          const std::size_t i = b + k, ip = bp + k, im = bm + k;
-          const double fp = face(i, ip) * (x[ip] - x[i]);
-          const double fm = face(im, i) * (x[i] - x[im]);
-          o[i] = x[i] + (fp - fm) / n[i];
-        }
+        SHAKEN_HYDRO_PRAGMA(omp single)
+        for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
       }
     }
   }
@@ -919,14 +907,15 @@ class ReferenceEngine {
   Diagnostics diag_;
   std::array<Array, nf> next_;
   Array p_, src_, tmp1_, s_, a_;
+  std::array<Array, D> su_;  // the flux-form smoothing's horizontal passes (D > 1)
   std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
   // compact vertical diffusion: coefficients and remainders of the vertical fluxes
   std::array<Array, D> cz_;
   std::array<Array, D> rz_;
-  Array kap_, lam_, lamh_;
-  mutable Array budget_;  // n u_z for the momentum budget  // lamh_: λ_h of the horizontal density dissipation
+  Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
+  mutable Array budget_;    // n u_z for the momentum budget
   bool compact_ = false;
   bool eps4_walls_ = false;
   double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0, eps2t_ = 0.0;
