@@ -99,6 +99,15 @@ static void BM_M_column(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_M_column, step::SspRk2);
 
+// Scheme M on the 3-D production grid (11 x 11 x 1280 cells; one thread: scheme M has no
+// OpenMP path).
+template <class Stepper>
+static void BM_M_3d_production(benchmark::State& state) {
+  Solver<3, model::Spheres, scheme::Muscl, Stepper> s(production<3>(1));
+  run(state, s, Stepper::stages);
+}
+BENCHMARK_TEMPLATE(BM_M_3d_production, step::SspRk2)->UseRealTime();
+
 // The closure kernel alone (p, μ, λ, κ, γ from n, T over SoA arrays), SIMD vs scalar.
 template <bool Simd>
 static void BM_closures(benchmark::State& state) {

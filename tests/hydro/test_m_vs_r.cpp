@@ -115,8 +115,9 @@ void check_grid_step(const std::string& what, Params<1, model::Spheres> p, int f
 }  // namespace
 
 // Scheme R on its production grid, Δz = 0.125 (on the paper's 0.25 it is not converged at
-// Γ = 56.5: halving Δz moves its z̄_max from 5.77 to 6.04, see below). M at Δz = 0.25
-// gives 6.13 (measured: Δν 0.008, Δz̄_max 0.09; before the density dissipation of R:
+// Γ = 56.5: halving Δz moves its z̄_max from 5.74 to 6.01, see below). M at Δz = 0.25
+// gives 6.13 (measured with the flux-form smoothing of u: R 6.006, Δν 0.0072, Δz̄_max
+// 0.13; with [RC]'s blend: Δν 0.008, Δz̄_max 0.09; before the density dissipation of R:
 // Δν 0.013, Δz̄_max 0.17).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
   compare(56.5, 0.125, 0.25, 50, 50);
@@ -124,30 +125,40 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 
 // physics.md §6.12 as it is written: halving Δz from the paper's 0.25 to 0.125 changes
 // z̄_max by < 0.25σ and the time-averaged ν by < 0.02 (S = 8, Γ = 56.5; cycles 50-100
-// sampled instead of 150-250, for cost). This is why the production grid of scheme R is
-// Δz = 0.125 (the next test checks §6.12 there). Known failure on Δz = 0.25, kept
-// visible: scheme R's z̄_max moves by 0.275σ (default, with the wall
-// closure and the switched T dissipation: 5.767 -> 6.042; [RC]'s form 5.768 -> 6.043; the
-// wall closure alone 5.771 -> 6.042; 0.29σ before the density dissipation), while
-// max |Δν| = 0.018 meets its criterion. Marked should_fail (not
-// may_fail): the suite turns red when the failure goes away, so the marker cannot outlive
-// the problem. (A first, mirror-ghost wall closure passed this test at 0.243σ, but only
-// through an O(1) error at the wall node that does not vanish with Δz; it failed
+// sampled instead of 150-250, for cost). Scheme R misses it on the paper's grid, which is
+// why its production grid is Δz = 0.125 (the next test checks §6.12 there). This test
+// checks the known failure as measured, so that it turns red if the failure changes
+// in either direction or the run fails: z̄_max moves by 0.262σ (5.744 -> 6.006, default
+// controls with the flux-form smoothing of u; 0.275σ with [RC]'s blend, 0.29σ before the
+// density dissipation), more than §6.12's 0.25σ and less than 0.3σ, while max |Δν| = 0.017
+// meets its criterion. (A first, mirror-ghost wall closure passed §6.12 here at 0.243σ,
+// but only through an O(1) error at the wall node that does not vanish with Δz; it failed
 // hydrostatics (a), see docs/hydro.md.)
-TEST_CASE("grid convergence of scheme R on the paper's grid dz = 0.25, S = 8, Gamma = 56.5" *
-          doctest::should_fail()) {
-  check_grid_step<ReferenceColumn>("scheme R", reference_params<1>(8.0, 56.5), 50, 50);
+TEST_CASE("scheme R on the paper's grid dz = 0.25 misses grid convergence by the known "
+          "margin (0.25-0.30 sigma), S = 8, Gamma = 56.5") {
+  auto p = reference_params<1>(8.0, 56.5);
+  const double f = p.shaking->frequency;
+  ReferenceColumn a(p);
+  p.dz = 0.125;
+  ReferenceColumn b(p);
+  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
+  const double dzmax = y.zmax - x.zmax, dnu = max_dnu(x, y);
+  MESSAGE("scheme R, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
+          << ", max |d nu| (Z <= 40) = " << dnu);
+  CHECK(dzmax > 0.25);  // §6.12 fails on this grid ...
+  CHECK(dzmax < 0.30);  // ... by the measured margin, toward the finer grid
+  CHECK(dnu < 0.02);    // the profile criterion holds
 }
 
 // physics.md §6.12 on scheme R's production grid: Δz = 0.125 halved to 0.0625. The failure
 // above is the size of R's error constant, not a lack of convergence: on three
 // grids z̄_max converges at second order, as a centred scheme should (first-order terms,
 // e.g. a smoothing whose strength does not fall with Δz, would give an observed order near
-// 1). Measured (cycles 50-100, default controls): 5.767, 6.042, 6.106 for Δz = 0.25, 0.125,
-// 0.0625, observed order log2(0.275/0.064) = 2.1, Richardson error of Δz = 0.25 ≈ 0.36σ,
-// of Δz = 0.125 ≈ 0.08σ; the §6.12 criterion holds one level finer (0.125 -> 0.0625:
-// 0.064σ, max |Δν| 0.0039). [RC]'s form: 5.768, 6.043, 6.106; the wall closure alone:
-// 5.771, 6.042, 6.106, order 2.08. See docs/hydro.md.
+// 1). Measured (cycles 50-100, default controls, flux-form smoothing of u): 5.744, 6.006,
+// 6.070 for Δz = 0.25, 0.125, 0.0625, observed order log2(0.262/0.064) = 2.04, Richardson
+// error of Δz = 0.25 ≈ 0.35σ, of Δz = 0.125 ≈ 0.085σ; the §6.12 criterion holds one level
+// finer (0.125 -> 0.0625: 0.064σ, max |Δν| 0.0037). With [RC]'s blend for u: 5.767, 6.042,
+// 6.106, order 2.1. See docs/hydro.md.
 TEST_CASE("grid convergence of scheme R on its production grid dz = 0.125 (second order over "
           "three grids), S = 8, Gamma = 56.5") {
   auto p = reference_params<1>(8.0, 56.5);
@@ -189,7 +200,7 @@ TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
 // and z̄_max = 4.166 over cycles 30-40, against R 4.153 (Δz = 0.25) and 4.146 (Δz = 0.125,
 // R is converged here); max |Δν| 0.009. So the test compares M at Δz = 0.125 with R on its
 // production grid, Δz = 0.125, as in the Γ = 56.5 case (measured, cycles 20-30: M 4.168,
-// R 4.148, max |Δν| 0.0089).
+// R 4.151, max |Δν| 0.0016; with [RC]'s blend for R's u: R 4.148, max |Δν| 0.0089).
 TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 5.68") {
   compare(5.68, 0.125, 0.125, 20, 10);
 }
