@@ -117,6 +117,71 @@ TEST_CASE_TEMPLATE("the momentum-conserving smoothing makes no new extrema", G,
   }
 }
 
+// The engine's composition of the kernels (all components per sweep, the last horizontal
+// axis fused with z, swaps) against a brute-force scalar evaluation of the definition:
+// each component along x, then y, then z, every stage from the previous stage's field,
+// face weight a = n s/3 of the thinner node, wall faces along z for u_z only.
+TEST_CASE_TEMPLATE("the momentum-conserving smoothing equals its definition stage by stage", G,
+                   std::integral_constant<int, 1>, std::integral_constant<int, 2>,
+                   std::integral_constant<int, 3>) {
+  constexpr int D = G::value;
+  using Fi = FieldIndex<D>;
+  auto s = random_gas<D>(true, false, 21u + D, true);
+  const auto& f = s.state().fields;
+  const std::vector<double> n(f[Fi::n].begin(), f[Fi::n].end());
+  std::vector<double> a(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) a[i] = n[i] * std::exp(-200.0 * n[i]) / 3.0;
+  const auto w = [&](std::size_t i, std::size_t j) { return n[i] <= n[j] ? a[i] : a[j]; };
+  const auto cols = detail::make_columns(s.grid());
+  const int nz = s.grid().nz();
+  // the definition with the axes in the order given
+  const auto definition = [&](const std::array<int, D>& order) {
+    std::array<std::vector<double>, D> ref;
+    for (int c = 0; c < D; ++c) {
+      std::vector<double> x(f[Fi::u0 + c].begin(), f[Fi::u0 + c].end());
+      for (const int axis : order) {
+        std::vector<double> o = x;
+        for (const auto& col : cols)
+          for (int k = 0; k < nz; ++k) {
+            const std::size_t i = col.base + static_cast<std::size_t>(k);
+            if (axis == D - 1) {
+              if (k == 0 || k == nz - 1) continue;  // wall nodes: left to the boundary conditions
+              const bool walls = c == D - 1;
+              const double fp = (walls || k + 2 < nz) ? w(i, i + 1) * (x[i + 1] - x[i]) : 0.0;
+              const double fm = (walls || k > 1) ? w(i - 1, i) * (x[i] - x[i - 1]) : 0.0;
+              o[i] = x[i] + (fp - fm) / n[i];
+            } else if constexpr (D > 1) {
+              const std::size_t ip = col.plus[axis] + static_cast<std::size_t>(k);
+              const std::size_t im = col.minus[axis] + static_cast<std::size_t>(k);
+              o[i] = x[i] + (w(i, ip) * (x[ip] - x[i]) - w(im, i) * (x[i] - x[im])) / n[i];
+            }
+          }
+        x = o;
+      }
+      ref[c] = x;
+    }
+    return ref;
+  };
+  std::array<int, D> xyz, zyx;
+  for (int d = 0; d < D; ++d) xyz[d] = zyx[D - 1 - d] = d;
+  const auto ref = definition(xyz), reversed = definition(zyx);
+  const auto largest_difference = [&](const std::array<std::vector<double>, D>& r) {
+    double worst = 0.0;
+    for (int c = 0; c < D; ++c)
+      for (std::size_t i = 0; i < n.size(); ++i)
+        worst = std::max(worst, std::abs(f[Fi::u0 + c][i] - r[c][i]));
+    return worst;
+  };
+  s.engine().smooth();
+  const double worst = largest_difference(ref);
+  MESSAGE("D = " << D << ": largest difference from the definition " << worst
+                 << ", from the definition with the axes reversed "
+                 << largest_difference(reversed));
+  CHECK(worst < 1e-13);  // |u| <= 2: exp's last bits and the summation order
+  // the stages do not commute (cross terms): the comparison can tell the order apart
+  if constexpr (D > 1) CHECK(largest_difference(reversed) > 1e-6);
+}
+
 TEST_CASE("on a uniform density the momentum-conserving smoothing is [RC]'s blend") {
   // 1-D, u_z: at every interior node (u_z exchanges with the wall nodes, where it is 0)
   auto a = random_gas<1>(true, true, 5u, true);
@@ -204,10 +269,10 @@ TEST_CASE_TEMPLATE("the momentum budget closes to round-off and does not change 
     const auto off = budget_run<D>(false, conservative, Lz);
     MESSAGE("D = " << D << std::string(conservative ? ", flux form" : ", [RC] blend")
                    << ": budget / (M g t): walls " << on.m.walls / on.Mgt << ", gravity "
-                   << on.m.gravity / on.Mgt << ", update " << on.m.update / on.Mgt
-                   << ", smoothing " << on.m.smoothing / on.Mgt << " (walls "
-                   << on.m.smoothing_walls / on.Mgt << "), floor " << on.m.floor / on.Mgt
-                   << "; closure error " << (sum(on.m) - on.P_change) / on.Mgt);
+                   << on.m.gravity / on.Mgt << ", update " << on.m.update / on.Mgt << ", smoothing "
+                   << on.m.smoothing / on.Mgt << " (walls " << on.m.smoothing_walls / on.Mgt
+                   << "), floor " << on.m.floor / on.Mgt << "; closure error "
+                   << (sum(on.m) - on.P_change) / on.Mgt);
     CHECK(on.n == off.n);  // bit for bit
     CHECK(std::abs(sum(on.m) - on.P_change) < 1e-12 * on.Mgt);
     CHECK(on.m.walls == doctest::Approx(on.stress).epsilon(1e-12));
@@ -220,9 +285,9 @@ TEST_CASE("with the momentum-conserving smoothing the budget's smoothing entry v
   // (what the flux form gives the walls is booked apart, smoothing_walls)
   const auto rc = budget_run<1>(true, false, 80.0);
   const auto cons = budget_run<1>(true, true, 80.0);
-  MESSAGE("Lz = 80, smoothing / (M g t): [RC] blend " << rc.m.smoothing / rc.Mgt
-          << ", flux form " << cons.m.smoothing / cons.Mgt << " (to the walls "
-          << cons.m.smoothing_walls / cons.Mgt << ")");
+  MESSAGE("Lz = 80, smoothing / (M g t): [RC] blend "
+          << rc.m.smoothing / rc.Mgt << ", flux form " << cons.m.smoothing / cons.Mgt
+          << " (to the walls " << cons.m.smoothing_walls / cons.Mgt << ")");
   CHECK(rc.m.smoothing_walls == 0.0);
   CHECK(std::abs(cons.m.smoothing) < 1e-12 * cons.Mgt);  // round-off, as the closure
   CHECK(std::abs(rc.m.smoothing) > 1e-6 * rc.Mgt);

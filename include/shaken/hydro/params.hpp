@@ -95,10 +95,10 @@ struct ReferenceControls {
   bool smoothing = true;     ///< low-density smoothing s = exp(-200 n)
   /// The smoothing of u in flux form (face weight n s/3 of the face's thinner node, see
   /// ReferenceEngine::smooth_u_flux_form and detail/smoothing.hpp), which conserves the
-  /// momentum Σ n u; false = [RC]'s blend u + s (ū - u), which does not: in the 320σ column the dilute gas's velocities
-  /// drag the layer's surface, and the plate carries 1.26 % more than the weight at S = 8,
-  /// Γ = 5.68 (−0.05 % with the flux form). T keeps [RC]'s blend either way. See
-  /// docs/hydro.md.
+  /// momentum Σ n u; false = [RC]'s blend u + s (ū - u), which does not: in the 320σ
+  /// column the dilute gas's velocities drag the layer's surface, and the plate carries
+  /// 1.26 % more than the weight at S = 8, Γ = 5.68 (−0.05 % with the flux form). T keeps
+  /// [RC]'s blend either way. See docs/hydro.md.
   bool momentum_conserving_smoothing = true;
   double smoothing_rate = 200.0;
   bool renormalise_mass = true;

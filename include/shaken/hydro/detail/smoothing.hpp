@@ -10,6 +10,7 @@
 // pure: state in, result out.
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 
 #include "shaken/hydro/simd.hpp"
@@ -59,9 +60,11 @@ inline void smooth_faces_across(int nz, const double* n0, const double* np, cons
 /// carry flux only if `wall_faces` (u_z, which is 0 on the wall nodes; the tangential
 /// components have none: free slip). F is nz − 1 values of scratch (F[k]: face k + 1/2).
 /// Returns what the column gave the walls, F_{1/2} − F_{nz−3/2} (0 without wall faces).
+/// Requires nz >= 3 (one interior node).
 template <bool Simd = true, class Arch = xsimd::default_arch>
 inline double smooth_faces_along(int nz, const double* n, const double* a, double* x,
                                  bool wall_faces, double* F) noexcept {
+  assert(nz >= 3);
   // the face fluxes from the old values first, then the update (so it can be in place)
   const auto face = [&]<class T>(int k, T) {
     using Io = simd::Io<T>;
