@@ -77,7 +77,8 @@ class ReferenceEngine {
     tmp1_.assign(N, 0.0);
     s_.assign(N, 0.0);
     a_.assign(prm.reference.momentum_conserving_smoothing ? N : 0, 0.0);
-    for (auto& u : su_) u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
+    for (auto& u : su_)
+      u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
     to_walls_.assign(cols_.size(), 0.0);
     for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
     hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
@@ -605,7 +606,8 @@ class ReferenceEngine {
   }
 
   /// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
-  /// separable three-point filter along z, y and x (periodic; filter_column). One parallel
+  /// separable three-point filter along z, y and x (periodic; filter_column); u by default
+  /// in momentum-conserving flux form instead (smooth_u_flux_form). One parallel
   /// region; every `omp for` and `omp single` ends in a barrier, so each stage sees the
   /// previous one complete.
   void smooth_low_density() {
@@ -628,10 +630,10 @@ class ReferenceEngine {
         if (conservative)  // the flux form's a_i = n_i s_i / 3
           for (std::size_t i = 0; i < m; ++i) a_[b + i] = third * n[i] * s[b + i];
       }
-      // Per field: X̄ column by column (filter_column reads only X), blended into tmp1_,
-      // and the arrays swapped.
       std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
-      if (conservative) smooth_u_flux_form(h.data());
+      if (conservative) smooth_u_flux_form(h.data());  // u; h as the kernels' scratch
+      // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
+      // reads only X), blended into tmp1_, and the arrays swapped.
       for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
         const double* x = st_.fields[f].data();
         double* o = tmp1_.data();
