@@ -5,10 +5,10 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs; about 55 minutes on 2 cores, 3355 s
-#                             on 2026-12-14 06:10-07:11: step 1 5 min, step 2 24 min (its
-#                             two 250-cycle continuum runs 24 and 13 min), step 3 1 min,
-#                             step 4 26 min)
+#   scripts/test.sh           all four (what CI runs; about 50-55 minutes on 2 cores, 2991 s
+#                             on 2026-12-16 16:04-16:54: step 1 4.5 min, step 2 20 min (its
+#                             two 250-cycle continuum runs 18 and 13 min), step 3 1 min,
+#                             step 4 24 min)
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
