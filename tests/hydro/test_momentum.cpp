@@ -269,10 +269,10 @@ TEST_CASE_TEMPLATE("the momentum budget closes to round-off and does not change 
     const auto off = budget_run<D>(false, conservative, Lz);
     MESSAGE("D = " << D << std::string(conservative ? ", flux form" : ", [RC] blend")
                    << ": budget / (M g t): walls " << on.m.walls / on.Mgt << ", gravity "
-                   << on.m.gravity / on.Mgt << ", update " << on.m.update / on.Mgt << ", smoothing "
-                   << on.m.smoothing / on.Mgt << " (walls " << on.m.smoothing_walls / on.Mgt
-                   << "), floor " << on.m.floor / on.Mgt << "; closure error "
-                   << (sum(on.m) - on.P_change) / on.Mgt);
+                   << on.m.gravity / on.Mgt << ", update " << on.m.update / on.Mgt
+                   << ", smoothing " << on.m.smoothing / on.Mgt << " (walls "
+                   << on.m.smoothing_walls / on.Mgt << "), floor " << on.m.floor / on.Mgt
+                   << "; closure error " << (sum(on.m) - on.P_change) / on.Mgt);
     CHECK(on.n == off.n);  // bit for bit
     CHECK(std::abs(sum(on.m) - on.P_change) < 1e-12 * on.Mgt);
     CHECK(on.m.walls == doctest::Approx(on.stress).epsilon(1e-12));
@@ -285,9 +285,9 @@ TEST_CASE("with the momentum-conserving smoothing the budget's smoothing entry v
   // (what the flux form gives the walls is booked apart, smoothing_walls)
   const auto rc = budget_run<1>(true, false, 80.0);
   const auto cons = budget_run<1>(true, true, 80.0);
-  MESSAGE("Lz = 80, smoothing / (M g t): [RC] blend "
-          << rc.m.smoothing / rc.Mgt << ", flux form " << cons.m.smoothing / cons.Mgt
-          << " (to the walls " << cons.m.smoothing_walls / cons.Mgt << ")");
+  MESSAGE("Lz = 80, smoothing / (M g t): [RC] blend " << rc.m.smoothing / rc.Mgt
+          << ", flux form " << cons.m.smoothing / cons.Mgt << " (to the walls "
+          << cons.m.smoothing_walls / cons.Mgt << ")");
   CHECK(rc.m.smoothing_walls == 0.0);
   CHECK(std::abs(cons.m.smoothing) < 1e-12 * cons.Mgt);  // round-off, as the closure
   CHECK(std::abs(rc.m.smoothing) > 1e-6 * rc.Mgt);
