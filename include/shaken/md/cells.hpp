@@ -28,19 +28,25 @@ class CellList {
   using Slots = std::array<std::int32_t, slots>;
 
   CellList() = default;
-  /// lengths: box per axis (vertical = height); periodic: which axes wrap.
+  /// lengths: box per axis (vertical = height); periodic: which axes wrap; cells at least
+  /// min_width (in σ) wide (neighbour lists with a skin need σ + 2 skin).
   CellList(const std::array<double, Dim>& lengths, const std::array<bool, Dim>& periodic,
-           std::size_t n_particles) {
+           std::size_t n_particles, double min_width = 1.0) {
     static const char* names[] = {"Lx", "Ly", "Lz"};
     std::int64_t total = 1;
+    const double w = min_width * 1.000001;
     for (int a = 0; a < Dim; ++a) {
       len_[a] = lengths[a];
       periodic_[a] = periodic[a];
-      n_[a] = static_cast<int>(std::floor(lengths[a] / 1.000001));
+      n_[a] = static_cast<int>(std::floor(lengths[a] / w));
       if (n_[a] < 1) n_[a] = 1;
       if (periodic[a] && n_[a] < 3)
         throw InvalidParameter(Dim == 1 ? "L" : names[a], lengths[a],
-                               "[3.00001, inf) (periodic axes need 3 cells of width >= sigma)");
+                               "[" + InvalidParameter::format(3.0 * w) +
+                                   ", inf) (periodic axes need 3 cells of width >= " +
+                                   (min_width == 1.0 ? std::string("sigma")
+                                                     : InvalidParameter::format(min_width)) +
+                                   ")");
       w_[a] = lengths[a] / n_[a];
       inv_w_[a] = 1.0 / w_[a];
       stride_[a] = static_cast<int>(total);

@@ -129,8 +129,11 @@ class EventTimeRegression : public std::runtime_error {
       case EventKind::plate:
       case EventKind::ceiling: std::snprintf(who, sizeof who, "particle %d", e.i); break;
       case EventKind::cell:
-        std::snprintf(who, sizeof who, "particle %d (axis %d, %s)", e.i, e.j >> 1,
-                      (e.j & 1) ? "up" : "down");
+        if (e.j < 0)  // neighbours::Shell: the particle leaves its skin sphere
+          std::snprintf(who, sizeof who, "particle %d (skin exit)", e.i);
+        else
+          std::snprintf(who, sizeof who, "particle %d (axis %d, %s)", e.i, e.j >> 1,
+                        (e.j & 1) ? "up" : "down");
         break;
       case EventKind::sample: std::snprintf(who, sizeof who, "sample %d", e.j); break;
       case EventKind::cycle: std::snprintf(who, sizeof who, "cycle %d", e.j); break;

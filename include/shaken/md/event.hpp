@@ -14,7 +14,8 @@ enum class EventKind : std::uint8_t {
   pair = 0,     ///< particle-particle contact (i with partner j)
   plate = 1,    ///< particle i hits the oscillating plate
   ceiling = 2,  ///< particle i hits the ceiling
-  cell = 3,     ///< particle i leaves its cell (j encodes axis * 2 + (upward ? 1 : 0))
+  cell = 3,     ///< particle i leaves its cell (j = axis * 2 + (upward ? 1 : 0)) or, with
+                ///< neighbours::Shell, its skin sphere (j = -1)
   sample = 4,   ///< scheduled sampling time (no owner)
   cycle = 5,    ///< plate-cycle boundary: energy budget, optional synchronisation
 };

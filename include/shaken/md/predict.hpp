@@ -77,6 +77,31 @@ inline double cell_exit_time(double x, double v, double g, double lo, double hi,
   return fall_time(x, v, g, lo);
 }
 
+/// Skin of a neighbour list (the simulator's neighbours::Shell): a particle at offset d
+/// from the centre of its skin sphere of radius delta (|d| < delta), velocity v, gravity g
+/// along the last axis. Returns τ ≥ 0 such that the particle stays inside the sphere for
+/// all of [0, τ). For g = 0 the exact exit time, the positive root of |d + v τ| = delta
+/// (roots of opposite sign since |d| < delta; taken without cancellation). For g > 0 a
+/// lower bound: the displacement v τ − ½ g τ² e_z is at most |v| τ + ½ g τ² long, which
+/// reaches the room delta − |d| at τ = 2 room / (|v| + √(v² + 2 g room)). A particle on or
+/// outside the sphere (round-off) gets 0.
+template <int Dim>
+inline double skin_exit_time(const Vec<Dim>& d, const Vec<Dim>& v, double g, double delta) {
+  const double d2 = d.squaredNorm();
+  const double c = d2 - delta * delta;
+  if (!(c < 0.0)) return 0.0;
+  const double a = v.squaredNorm();
+  if (g == 0.0) {
+    if (a == 0.0) return never;
+    const double b = d.dot(v);
+    const double s = std::sqrt(b * b - a * c);
+    return b > 0.0 ? -c / (b + s) : (s - b) / a;
+  }
+  const double room = delta - std::sqrt(d2);
+  const double s = std::sqrt(a);
+  return 2.0 * room / (s + std::sqrt(a + 2.0 * g * room));
+}
+
 /// Result of the plate search, with the number of bound evaluations (for tests/benchmarks).
 struct PlateHit {
   double tau = never;

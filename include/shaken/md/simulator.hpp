@@ -5,6 +5,8 @@
 //   Queue        queue::Calendar (default, O(1) amortised) or queue::BinaryHeap
 //   Walls        walls::PlateCeiling (gravity, oscillating plate, fixed ceiling) or
 //                walls::Periodic (every axis periodic, no gravity: bulk tests)
+//   Neighbours   neighbours::Cells (default: σ-wide cells, crossings are events) or
+//                neighbours::Shell (per-particle neighbour lists with a skin)
 //
 // Hot loop: compact AoS particle states (r, v, local time), lazy updates, one owned
 // event per particle in the queue (the earliest of its predictions), stale events
@@ -49,6 +51,24 @@ struct Periodic {
 };
 }  // namespace walls
 
+namespace neighbours {
+/// Pair predictions scan the 3^d cells (about σ wide) around the particle; a particle
+/// leaving its cell is an event, after which only the newly adjacent slab is scanned.
+struct Cells {
+  static constexpr bool shell = false;
+};
+/// Per-particle neighbour lists with a skin (docs/md.md, "Neighbour lists"): each particle
+/// has a skin sphere of radius δ = Params::skin around a centre (its position when the
+/// list was built); its list holds every particle whose centre is closer than σ + 2δ to its
+/// own. While both stay inside their spheres no other pair can touch, so pair predictions
+/// scan the list only. Leaving the sphere is an event (exact for g = 0, a lower bound and
+/// a re-check under gravity) that rebuilds the particle's list from cells at least σ + 2δ
+/// wide, indexed by centre; there are no cell-crossing events.
+struct Shell {
+  static constexpr bool shell = true;
+};
+}  // namespace neighbours
+
 template <int Dim, class Restitution = restitution::VelocityDependent>
 struct Params {
   Layer<Dim> layer{};              ///< box, ceiling height (or vertical period), N
@@ -63,6 +83,7 @@ struct Params {
   std::int64_t sample_count = -1;  ///< number of samples (-1: unlimited)
   double cycle_period = 0.0;       ///< cycle length for budget/sync (0: 2π/ω if the plate moves)
   int sync_every_cycles = 0;       ///< synchronize() every k cycles (0: never)
+  double skin = 0.1;               ///< neighbours::Shell: skin radius δ (σ), in (0, 2]
 
   void validate(bool periodic_vertical) const {
     layer.validate();
@@ -76,6 +97,7 @@ struct Params {
     require_non_negative("cycle_period", cycle_period);
     if (sync_every_cycles < 0)
       throw InvalidParameter("sync_every_cycles", std::to_string(sync_every_cycles), "[0, inf)");
+    if (!(skin > 0.0 && skin <= 2.0)) throw InvalidParameter("skin", skin, "(0, 2]");
     if (periodic_vertical) {
       if (gravity != 0.0) throw InvalidParameter("gravity", gravity, "{0} in a periodic box");
       if (plate.amplitude != 0.0)
@@ -142,7 +164,8 @@ struct Snapshot {
 };
 
 template <int Dim, RestitutionLaw Restitution = restitution::VelocityDependent,
-          EventQueue Queue = queue::Calendar, class Walls = walls::PlateCeiling>
+          EventQueue Queue = queue::Calendar, class Walls = walls::PlateCeiling,
+          class Neighbours = neighbours::Cells>
   requires SpatialDimension<Dim>
 class EventDriven {
  public:
@@ -151,6 +174,7 @@ class EventDriven {
   using Observer = std::function<void(const Snapshot<Dim>&)>;
   static constexpr int dim = Dim;
   static constexpr bool periodic_vertical = Walls::periodic_vertical;
+  static constexpr bool shell = Neighbours::shell;
   static constexpr double radius = 0.5;
 
   explicit EventDriven(const params_type& p) : EventDriven(p, initial_state(p)) {}
@@ -176,7 +200,22 @@ class EventDriven {
     }
     len[Dim - 1] = p_.layer.height;
     per[Dim - 1] = periodic_vertical;
-    cells_ = CellList<Dim>(len, per, s.particles.size());
+    for (int a = 0; a < Dim; ++a) {
+      len_[a] = len[a];
+      inv_len_[a] = 1.0 / len[a];
+    }
+    if constexpr (shell) {
+      skin_ = p_.skin;
+      // contact needs |c_i - c_j| <= σ + 2δ; the margin covers round-off at the sphere
+      reach2_ = (1.0 + 2.0 * skin_) * (1.0 + 2.0 * skin_) * (1.0 + 1e-12);
+      cells_ = CellList<Dim>(len, per, s.particles.size(), 1.0 + 2.0 * skin_);
+      centre_.assign(s.particles.size(), Vec<Dim>::Zero());
+      nn_.assign(s.particles.size(), 0);
+      ncap_ = 16;
+      nbr_.assign(s.particles.size() * static_cast<std::size_t>(ncap_), -1);
+    } else {
+      cells_ = CellList<Dim>(len, per, s.particles.size());
+    }
     ps_ = std::move(s.particles);
     now_ = s.time;
     counters_ = s.counters;
@@ -248,6 +287,7 @@ class EventDriven {
     }
     cells_.clear();
     for (int i = 0; i < static_cast<int>(ps_.size()); ++i) cells_.insert_at(i, ps_[i].r);
+    if constexpr (shell) build_all_lists();
     std::fill(cnt_.begin(), cnt_.end(), 0u);
     queue_.clear();
     queue_.tune(now_, 0.0);  // empty queue: window origin at now
@@ -282,6 +322,17 @@ class EventDriven {
   /// The restitution law in use; may be changed between runs (e.g. equilibrate elastically).
   Restitution& restitution() noexcept { return law_; }
   const CellList<Dim>& cells() const noexcept { return cells_; }
+  /// neighbours::Shell: particle i's neighbour list (unordered) and its skin centre.
+  std::span<const std::int32_t> neighbour_list(int i) const noexcept
+    requires shell
+  {
+    return {nbr_.data() + static_cast<std::size_t>(i) * ncap_, static_cast<std::size_t>(nn_[i])};
+  }
+  const Vec<Dim>& skin_centre(int i) const noexcept
+    requires shell
+  {
+    return centre_[i];
+  }
   const Queue& queue() const noexcept { return queue_; }
   std::size_t size() const noexcept { return ps_.size(); }
   /// Lazily updated particle states (each at its own local time).
@@ -335,7 +386,8 @@ class EventDriven {
     if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
     return ps_.capacity() * sizeof(ParticleState<Dim>) + cnt_.capacity() * 4 +
            cand_.capacity() * sizeof(Candidate) + ncand_.capacity() + dropped_.capacity() * 8 +
-           cells_.memory_bytes() + q;
+           cells_.memory_bytes() + q + centre_.capacity() * sizeof(Vec<Dim>) +
+           nbr_.capacity() * 4 + nn_.capacity() * 4;
   }
 
  private:
@@ -406,20 +458,17 @@ class EventDriven {
     scratch_cap_ = cap;
   }
 
+  // Pass 1: indices and image shifts of the members of the cells that `for_cells` visits,
+  // into scratch_j_ (member), scratch_f_ (cell ordinal) and shifts_ (per axis and ordinal).
+  // The first CellList::slots members of every cell are read from its slot record without
+  // branches (a cell rarely holds more), so the end of a short list is neither a
+  // mispredicted jump nor a chain of dependent loads; entries past a list's end are written
+  // but not counted. Returns the number gathered.
   template <class CellsOf>
-  void scan_pairs(int i, CellsOf&& for_cells) {
-    const ParticleState<Dim>& p = ps_[i];
-    const double now = now_, g = g_;
-    // Pass 1: indices and image shifts. The first CellList::slots members of every cell are
-    // read from its slot record without branches (a cell rarely holds more), so the end of
-    // a short list is neither a mispredicted jump nor a chain of dependent loads; entries
-    // past a list's end are written but not counted.
+  std::size_t gather_cells(CellsOf&& for_cells) {
     std::size_t n = 0, cap = scratch_cap_;
     std::int32_t* js = scratch_j_.data();
     std::int32_t* ks = scratch_f_.data();
-    // Image shifts per axis and cell ordinal, copied one scalar at a time: a vector copy of
-    // the callee's freshly stored shift is a store-forwarding stall (~20 % of a scan).
-    double shifts[Dim][CellList<Dim>::n_neighbours];
     int ncells = 0;
     const auto reserve = [&](std::size_t need) {
       if (need > cap) {
@@ -433,7 +482,9 @@ class EventDriven {
       constexpr int S = CellList<Dim>::slots;
       reserve(n + S);
       const int k = ncells++;
-      for (int a = 0; a < Dim; ++a) shifts[a][k] = shift[a];
+      // one scalar at a time: a vector copy of the callee's freshly stored shift is a
+      // store-forwarding stall (~20 % of a scan)
+      for (int a = 0; a < Dim; ++a) shifts_[a][k] = shift[a];
       const typename CellList<Dim>::Slots first = cells_.first(flat);
       for (int s = 0; s < S; ++s) {
         js[n] = first[s];
@@ -449,15 +500,47 @@ class EventDriven {
         }
       }
     });
-    // Pass 2: each neighbour's position relative to i (before its flight), velocity and
-    // flight time, in structure-of-arrays scratch.
+    return n;
+  }
+
+  /// Pair candidates of particle i with the members of the cells `for_cells` visits.
+  template <class CellsOf>
+  void scan_pairs(int i, CellsOf&& for_cells) {
+    const std::size_t n = gather_cells(for_cells);
+    const std::int32_t* ks = scratch_f_.data();
+    evaluate_pairs(i, n, scratch_j_.data(),
+                   [&](std::size_t m, int a, double dr) { return dr - shifts_[a][ks[m]]; });
+  }
+
+  /// neighbours::Shell: pair candidates of particle i with its list (minimum image).
+  void scan_list(int i) {
+    const std::size_t n = static_cast<std::size_t>(nn_[i]);
+    if (n > scratch_cap_) grow_scratch(n);
+    evaluate_pairs(i, n, nbr_.data() + static_cast<std::size_t>(i) * ncap_,
+                   [&](std::size_t, int a, double dr) {
+                     if (a == Dim - 1 && !periodic_vertical) return dr;
+                     return dr - len_[a] * std::nearbyint(dr * inv_len_[a]);
+                   });
+  }
+
+  // Pass 2: each of the n neighbours js[m]'s position relative to i (before its flight;
+  // image(m, axis, raw difference) applies the periodic image), velocity and flight time,
+  // in structure-of-arrays scratch; then every pair time in one loop without
+  // data-dependent branches (the compiler vectorises it), with the arithmetic of
+  // pair_time() operation for operation; then the finite ones inserted in scan order.
+  template <class Image>
+  void evaluate_pairs(int i, std::size_t n, const std::int32_t* js, Image&& image) {
+    const ParticleState<Dim>& p = ps_[i];
+    const double now = now_, g = g_;
+    const std::size_t cap = scratch_cap_;
+    // i's candidate list is needed after the pair times: its cache line is fetched now
+    __builtin_prefetch(&cand_[static_cast<std::size_t>(i) * kCand], 1);
     double* buf = scratch_.data();
     const ParticleState<Dim>* ps = ps_.data();
     for (std::size_t m = 0; m < n; ++m) {
       const ParticleState<Dim>& q = ps[js[m]];
-      const int k = ks[m];
       for (int a = 0; a < Dim; ++a) {
-        buf[a * cap + m] = p.r[a] - q.r[a] - shifts[a][k];
+        buf[a * cap + m] = image(m, a, p.r[a] - q.r[a]);
         buf[(Dim + a) * cap + m] = q.v[a];
       }
       buf[2 * Dim * cap + m] = now - q.t;
@@ -528,11 +611,82 @@ class EventDriven {
     dropped_[i] = dropped;
   }
 
-  /// Full prediction of particle i (at time now_): rescans all neighbouring cells.
+  // ------------------------------------------------- neighbour lists (neighbours::Shell)
+  // Invariant: j is in i's list iff i is in j's iff |c_i - c_j| (minimum image) < σ + 2δ
+  // (times the round-off margin of reach2_), where c is the skin centre; every particle is
+  // within δ of its centre, so a pair outside the lists cannot touch.
+  std::int32_t* list_of(int i) noexcept { return nbr_.data() + static_cast<std::size_t>(i) * ncap_; }
+  void grow_lists() {
+    const int cap = 2 * ncap_;
+    std::vector<std::int32_t> v(ps_.size() * static_cast<std::size_t>(cap), -1);
+    for (std::size_t i = 0; i < ps_.size(); ++i)
+      std::copy_n(nbr_.data() + i * ncap_, nn_[i], v.data() + i * cap);
+    nbr_ = std::move(v);
+    ncap_ = cap;
+  }
+  void link(int i, int j) {
+    if (nn_[i] == ncap_ || nn_[j] == ncap_) grow_lists();
+    list_of(i)[nn_[i]++] = j;
+    list_of(j)[nn_[j]++] = i;
+  }
+  /// Appends to i's list (and i to theirs) the gathered particles j != i whose centres are
+  /// within reach of c_i; with `only_higher`, only j > i (each pair once when building all).
+  void link_gathered(int i, std::size_t n, bool only_higher) {
+    const std::int32_t* js = scratch_j_.data();
+    const std::int32_t* ks = scratch_f_.data();
+    const Vec<Dim> ci = centre_[i];
+    for (std::size_t m = 0; m < n; ++m) {
+      const int j = js[m];
+      if (j == i || (only_higher && j < i)) continue;
+      double d2 = 0.0;
+      for (int a = 0; a < Dim; ++a) {
+        const double d = ci[a] - centre_[j][a] - shifts_[a][ks[m]];
+        d2 += d * d;
+      }
+      if (d2 < reach2_) link(i, j);
+    }
+  }
+  /// Moves i's skin centre to its position (wrapped into the box) and rebuilds its list.
+  void rebuild_list(int i) {
+    ParticleState<Dim>& p = ps_[i];
+    for (int a = 0; a < Dim; ++a) {
+      if (a == Dim - 1 && !periodic_vertical) break;
+      const double L = cells_.length(a);
+      if (p.r[a] < 0.0) p.r[a] += L;
+      else if (p.r[a] >= L) p.r[a] -= L;
+    }
+    std::int32_t* li = list_of(i);
+    for (int k = 0; k < nn_[i]; ++k) {  // i leaves its old neighbours' lists
+      const int j = li[k];
+      std::int32_t* lj = list_of(j);
+      int q = 0;
+      while (lj[q] != i) ++q;
+      lj[q] = lj[--nn_[j]];
+    }
+    nn_[i] = 0;
+    centre_[i] = p.r;
+    cells_.remove(i);
+    cells_.insert_at(i, p.r);
+    link_gathered(i, gather_cells([&](auto&& f) { cells_.for_neighbour_cells(cells_.coord(i), f); }),
+                  false);
+  }
+  /// All lists from scratch (synchronize: positions wrapped, cells filled).
+  void build_all_lists() {
+    std::fill(nn_.begin(), nn_.end(), 0);
+    for (std::size_t i = 0; i < ps_.size(); ++i) centre_[i] = ps_[i].r;
+    for (int i = 0; i < static_cast<int>(ps_.size()); ++i)
+      link_gathered(
+          i, gather_cells([&](auto&& f) { cells_.for_neighbour_cells(cells_.coord(i), f); }),
+          true);
+  }
+
+  /// Full prediction of particle i (at time now_): rescans all neighbouring cells (or,
+  /// with neighbours::Shell, its list).
   double predict(int i) {
     ncand_[i] = 0;
     dropped_[i] = never;
-    scan_pairs(i, [&](auto&& f) { cells_.for_neighbour_cells(cells_.coord(i), f); });
+    if constexpr (shell) scan_list(i);
+    else scan_pairs(i, [&](auto&& f) { cells_.for_neighbour_cells(cells_.coord(i), f); });
     return schedule(i);
   }
 
@@ -563,7 +717,8 @@ class EventDriven {
     EventKind kind = EventKind::cell;
     std::int32_t partner = -1;
     const auto& cc = cells_.coord(i);
-    for (int a = 0; a < Dim; ++a) {
+    if constexpr (shell) best = skin_exit_time<Dim>(p.r - centre_[i], p.v, g_, skin_);
+    else for (int a = 0; a < Dim; ++a) {
       const double lo = cc[a] * cells_.width(a);
       const double hi = lo + cells_.width(a);
       bool up = false;
@@ -688,12 +843,24 @@ class EventDriven {
         }
         auto& a = ps_[i];
         advance(a, now_, g_);
-        const int ax = e.j >> 1;
-        const int dir = (e.j & 1) ? 1 : -1;
-        a.r[ax] += cells_.move(i, ax, dir);
         ++counters_.cell;
         record(e);
-        predict_crossed(i, ax, dir);
+        if constexpr (shell) {
+          // exact exit (g = 0) or, under gravity, the end of a lower bound: rebuild once the
+          // particle is more than δ/2 from its centre (so each re-check gains ≥ δ/2 of
+          // path), else only re-schedule
+          if ((a.r - centre_[i]).squaredNorm() >= 0.25 * skin_ * skin_) {
+            rebuild_list(i);
+            predict(i);
+          } else {
+            schedule(i);
+          }
+        } else {
+          const int ax = e.j >> 1;
+          const int dir = (e.j & 1) ? 1 : -1;
+          a.r[ax] += cells_.move(i, ax, dir);
+          predict_crossed(i, ax, dir);
+        }
         return;
       }
       case EventKind::sample: {
@@ -736,6 +903,14 @@ class EventDriven {
   std::vector<double> scratch_;  // scan_pairs: kFields arrays of scratch_cap_ doubles
   std::vector<std::int32_t> scratch_j_, scratch_f_;
   std::size_t scratch_cap_ = 0;
+  double shifts_[Dim][CellList<Dim>::n_neighbours] = {};  // gather_cells: image shifts
+  // neighbours::Shell: skin centres, lists (ncap_ entries per particle), list lengths
+  std::vector<Vec<Dim>> centre_;
+  std::vector<std::int32_t> nbr_;
+  std::vector<int> nn_;
+  int ncap_ = 0;
+  double skin_ = 0.0, reach2_ = 0.0;
+  std::array<double, Dim> len_{}, inv_len_{};  // box lengths and their inverses
   CellList<Dim> cells_;
   Queue queue_{};
   std::uint64_t seq_ = 0;

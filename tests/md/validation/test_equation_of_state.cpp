@@ -16,9 +16,9 @@ struct Measured {
   double Z, omega, n, T;
 };
 
-template <int D>
-Measured run_gas(int N, double nu, std::uint64_t collisions) {
-  using Sim = EventDriven<D, restitution::Elastic, queue::Calendar, walls::Periodic>;
+template <int D, class Neighbours = neighbours::Cells>
+Measured run_gas(int N, double nu, std::uint64_t collisions, double skin = 0.1) {
+  using Sim = EventDriven<D, restitution::Elastic, queue::Calendar, walls::Periodic, Neighbours>;
   typename Sim::params_type p;
   const double L = std::pow(N * DimTraits<D>::particle_volume() / nu, 1.0 / D);
   std::array<double, D - 1> b{};
@@ -26,6 +26,7 @@ Measured run_gas(int N, double nu, std::uint64_t collisions) {
   p.layer = Layer<D>::with_particles(b, L, N);
   p.gravity = 0.0;
   p.seed = 1234 + N;
+  p.skin = skin;
   Sim sim(p);
   sim.run_collisions(static_cast<std::uint64_t>(20) * N);  // melt the lattice
   const double t0 = sim.time(), w0 = sim.diagnostics().virial;
@@ -86,5 +87,15 @@ TEST_CASE("3-D Carnahan-Starling: Z within 1.5 % for nu <= 0.4; omega_c; chi-fre
       CHECK(m.omega / std::sqrt(m.T) == doctest::Approx(1.76454).epsilon(0.02).scale(0.0));
       CHECK(chi_free(3, nu, m.n, 1.0) == doctest::Approx(0.295409).epsilon(1e-5).scale(0.0));
     }
+  }
+}
+
+TEST_CASE("3-D Carnahan-Starling with neighbour lists (skin 0.2): Z within 1.5 %; chi-free") {
+  for (double nu : {0.2, 0.4}) {
+    const auto m = run_gas<3, neighbours::Shell>(1500, nu, 1000000, 0.2);
+    const double Zcs = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
+    MESSAGE("3-D, lists, nu = " << nu << ": Z = " << m.Z << " (CS " << Zcs << ")");
+    CHECK(m.Z == doctest::Approx(Zcs).epsilon(0.015).scale(0.0));
+    CHECK((m.Z - 1) / m.omega == doctest::Approx(chi_free(3, nu, m.n, m.T)).epsilon(0.01).scale(0.0));
   }
 }
