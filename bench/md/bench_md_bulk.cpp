@@ -48,7 +48,7 @@ BENCHMARK(BM_bulk<md::queue::BinaryHeap>)
     ->Args({10000, 300})->Args({100000, 300})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK(BM_bulk_shell)
-    ->ArgsProduct({{10000, 100000}, {300, 500}, {100, 200, 300, 400}})
+    ->ArgsProduct({{10000, 100000}, {300, 500}, {100, 200, 300}})
     ->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK_MAIN();

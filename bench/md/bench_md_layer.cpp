@@ -46,6 +46,6 @@ static void BM_reference_layer_shell(benchmark::State& state) {
 BENCHMARK(BM_reference_layer<md::queue::Calendar>)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_reference_layer<md::queue::BinaryHeap>)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-BENCHMARK(BM_reference_layer_shell)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_reference_layer_shell)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 BENCHMARK_MAIN();

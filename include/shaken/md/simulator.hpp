@@ -83,7 +83,7 @@ struct Params {
   std::int64_t sample_count = -1;  ///< number of samples (-1: unlimited)
   double cycle_period = 0.0;       ///< cycle length for budget/sync (0: 2π/ω if the plate moves)
   int sync_every_cycles = 0;       ///< synchronize() every k cycles (0: never)
-  double skin = 0.1;               ///< neighbours::Shell: skin radius δ (σ), in (0, 2]
+  double skin = 0.2;               ///< neighbours::Shell: skin radius δ (σ), in (0, 2]
 
   void validate(bool periodic_vertical) const {
     layer.validate();
