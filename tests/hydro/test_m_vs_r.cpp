@@ -97,20 +97,25 @@ void compare(double Gamma, double dz_reference, double dz_muscl, int first, int 
   CHECK(std::abs(ar.zmax - am.zmax) < 0.25);
 }
 
-/// physics.md §6.12: the solver S on the grid p.dz and with Δz halved, sampled over cycles
-/// [first, first + cycles); z̄_max must change by < 0.25σ and ν by < 0.02.
+/// What halving Δz changes (physics.md §6.12's two criteria).
+struct GridStep {
+  double dzmax;  ///< z̄_max(Δz/2) − z̄_max(Δz)
+  double dnu;    ///< max |Δν| of the time-averaged profiles (Z <= 40)
+};
+
+/// The solver S on the grid p.dz and with Δz halved, sampled over cycles [first, first +
+/// cycles).
 template <class S>
-void check_grid_step(const std::string& what, Params<1, model::Spheres> p, int first, int cycles) {
+GridStep grid_step(const std::string& what, Params<1, model::Spheres> p, int first, int cycles) {
   const double f = p.shaking->frequency, dz = p.dz;
   S a(p);
   p.dz = dz / 2;
   S b(p);
   const Averages x = sample(a, f, first, cycles), y = sample(b, f, first, cycles);
-  const double dnu = max_dnu(x, y);
+  const GridStep r{y.zmax - x.zmax, max_dnu(x, y)};
   MESSAGE(what << ", dz " << dz << " -> " << dz / 2 << ": zmax " << x.zmax << " -> " << y.zmax
-          << ", max |d nu| (Z <= 40) = " << dnu);
-  CHECK(std::abs(x.zmax - y.zmax) < 0.25);
-  CHECK(dnu < 0.02);
+          << ", max |d nu| (Z <= 40) = " << r.dnu);
+  return r;
 }
 }  // namespace
 
@@ -136,18 +141,10 @@ TEST_CASE("scheme M reproduces scheme R: S = 8, Gamma = 56.5") {
 // hydrostatics (a), see docs/hydro.md.)
 TEST_CASE("scheme R on the paper's grid dz = 0.25 misses grid convergence by the known "
           "margin (0.25-0.30 sigma), S = 8, Gamma = 56.5") {
-  auto p = reference_params<1>(8.0, 56.5);
-  const double f = p.shaking->frequency;
-  ReferenceColumn a(p);
-  p.dz = 0.125;
-  ReferenceColumn b(p);
-  const Averages x = sample(a, f, 50, 50), y = sample(b, f, 50, 50);
-  const double dzmax = y.zmax - x.zmax, dnu = max_dnu(x, y);
-  MESSAGE("scheme R, dz 0.25 -> 0.125: zmax " << x.zmax << " -> " << y.zmax
-          << ", max |d nu| (Z <= 40) = " << dnu);
-  CHECK(dzmax > 0.25);  // §6.12 fails on this grid ...
-  CHECK(dzmax < 0.30);  // ... by the measured margin, toward the finer grid
-  CHECK(dnu < 0.02);    // the profile criterion holds
+  const GridStep r = grid_step<ReferenceColumn>("scheme R", reference_params<1>(8.0, 56.5), 50, 50);
+  CHECK(r.dzmax > 0.25);  // §6.12 fails on this grid ...
+  CHECK(r.dzmax < 0.30);  // ... by the measured margin, toward the finer grid
+  CHECK(r.dnu < 0.02);    // the profile criterion holds
 }
 
 // physics.md §6.12 on scheme R's production grid: Δz = 0.125 halved to 0.0625. The failure
@@ -183,7 +180,9 @@ TEST_CASE("grid convergence of scheme R on its production grid dz = 0.125 (secon
 
 TEST_CASE("grid convergence of scheme M, S = 8, Gamma = 56.5") {
   using M2 = Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>;
-  check_grid_step<M2>("scheme M", reference_params<1>(8.0, 56.5), 30, 30);
+  const GridStep r = grid_step<M2>("scheme M", reference_params<1>(8.0, 56.5), 30, 30);
+  CHECK(std::abs(r.dzmax) < 0.25);
+  CHECK(r.dnu < 0.02);
 }
 
 // Γ = 5.68: the motion is periodic (after ~15 cycles the per-cycle means of z_max vary by

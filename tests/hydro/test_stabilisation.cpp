@@ -290,3 +290,48 @@ TEST_CASE("density dissipation at the walls: a smooth sloped profile sees an O(d
   CHECK(std::abs(rate[0]) < 0.1 * mirror);
   CHECK(std::abs(rate[1] / rate[0]) < 0.4);  // second order: 0.25; first: 0.5
 }
+
+// The temperature clip (§4.4: T < 0 set to the clip value, the step counted, emergency
+// smoothing). With the low-density smoothing on, the smoothing counts the T < 0 nodes per
+// column on the way and the clip reads only columns with hits; without it the clip scans
+// the whole grid. Both must find every negative node: three are planted in two columns of
+// a dense uniform 3-D gas, where the smoothing's weight exp(-rate n) = e^-100 changes
+// nothing, so the two runs must give the same fields after the step (a node left unclipped
+// differs by O(1)), and the first one in index order is reported. The 1-D column likewise.
+TEST_CASE("the temperature clip finds the first negative node with and without the smoothing") {
+  const auto run3 = [](bool smoothing) {
+    Params<3, model::Spheres> p;
+    p.box = {8.0, 8.0};  // 4 x 4 columns
+    p.Lz = 10.0;
+    p.g = 0.0;
+    p.initial = InitialUniform{0.5, 1.0, 0.0};
+    p.reference.smoothing = smoothing;
+    Solver<3, model::Spheres> s(p);
+    auto& e = s.engine();
+    const std::size_t nz = static_cast<std::size_t>(s.grid().nz());
+    for (const std::size_t i : {9 * nz + 20, 9 * nz + 7, 13 * nz + 3})
+      e.set_primitive(i, 0.5, {0.0, 0.0, 0.0}, -0.5);
+    s.step();
+    const auto& neg = s.diagnostics().negative_T;
+    CHECK(neg.count == 1);
+    CHECK(neg.first_cell == 9 * nz + 7);
+    return s.state().fields;
+  };
+  const auto a = run3(true), b = run3(false);
+  double diff = 0.0;
+  for (std::size_t f = 0; f < a.size(); ++f)
+    for (std::size_t i = 0; i < a[f].size(); ++i) diff = std::max(diff, std::abs(a[f][i] - b[f][i]));
+  CHECK(diff < 1e-12);
+  for (const bool smoothing : {true, false}) {
+    Params<1, model::Spheres> p;
+    p.Lz = 10.0;
+    p.g = 0.0;
+    p.initial = InitialUniform{0.5, 1.0, 0.0};
+    p.reference.smoothing = smoothing;
+    ReferenceColumn s(p);
+    s.engine().set_primitive(30, 0.5, {0.0}, -0.5);
+    s.step();
+    CHECK(s.diagnostics().negative_T.count == 1);
+    CHECK(s.diagnostics().negative_T.first_cell == 30);
+  }
+}

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -80,6 +81,7 @@ class ReferenceEngine {
     for (auto& u : su_)
       u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
     to_walls_.assign(cols_.size(), 0.0);
+    negative_.assign(cols_.size(), 0);
     for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
     hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
     cv_ = Model::cv(prm.model);
@@ -154,8 +156,8 @@ class ReferenceEngine {
     };
     // 1. low-density smoothing of u and T
     if (rc.smoothing) smooth_low_density();
-    // 2. temperature positivity
-    const bool negative = clip_temperature();
+    // 2. temperature positivity (the smoothing has counted T < 0 per column)
+    const bool negative = clip_temperature(rc.smoothing);
     if (budget) {
       double w = 0.0;  // what the flux form gave the walls, booked apart
       if (rc.smoothing && rc.momentum_conserving_smoothing) {
@@ -633,7 +635,8 @@ class ReferenceEngine {
       std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
       if (conservative) smooth_u_flux_form(h.data());  // u; h as the kernels' scratch
       // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
-      // reads only X), blended into tmp1_, and the arrays swapped.
+      // reads only X), blended into tmp1_, and the arrays swapped. T < 0 counted per column
+      // on the way (for clip_temperature, which then reads only columns with hits).
       for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
         const double* x = st_.fields[f].data();
         double* o = tmp1_.data();
@@ -641,7 +644,13 @@ class ReferenceEngine {
         for (std::ptrdiff_t c = 0; c < nc; ++c) {
           const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
           filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
-          for (int k = 0; k < nz; ++k) o[b + k] = x[b + k] + s[b + k] * (bar[k] - x[b + k]);
+          std::uint32_t neg = 0;
+          for (int k = 0; k < nz; ++k) {
+            const double y = x[b + k] + s[b + k] * (bar[k] - x[b + k]);
+            o[b + k] = y;
+            neg += y < 0.0 ? 1u : 0u;
+          }
+          if (f == Fi::T) negative_[cc] = neg;
         }
         SHAKEN_HYDRO_PRAGMA(omp single)
         std::swap(st_.fields[f], tmp1_);
@@ -731,9 +740,27 @@ class ReferenceEngine {
     return {hits, first};
   }
 
-  bool clip_temperature() {
-    const auto [hits, first] =
-        clamp_below(st_.fields[Fi::T].data(), 0.0, prm_.reference.temperature_clip);
+  /// T < 0 set to the clip value; `counted`: the smoothing has counted the T < 0 nodes of
+  /// each column (negative_), so only columns with hits are read (the same result).
+  bool clip_temperature(bool counted) {
+    double* T = st_.fields[Fi::T].data();
+    const double clip = prm_.reference.temperature_clip;
+    std::uint64_t hits = 0;
+    std::size_t first = grid_.size();
+    if (counted) {
+      const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+      for (std::size_t c = 0; c < cols_.size(); ++c) {
+        if (negative_[c] == 0) continue;
+        hits += negative_[c];
+        for (std::size_t i = cols_[c].base; i < cols_[c].base + nz; ++i)
+          if (T[i] < 0.0) {
+            first = std::min(first, i);
+            T[i] = clip;
+          }
+      }
+    } else {
+      std::tie(hits, first) = clamp_below(T, 0.0, clip);
+    }
     if (hits == 0) return false;
     if (diag_.negative_T.count == 0) {
       diag_.negative_T.first_time = st_.time;
@@ -758,23 +785,21 @@ class ReferenceEngine {
       for (int k = 1; k < nz - 1; ++k) s += xc[k];
       sums[c] = s;
     }
+    return mean_of_columns(sums);
+  }
+  /// dz × the mean of per-column sums, added in column order.
+  double mean_of_columns(const double* sums) const {
     double total = 0.0;
-    for (std::ptrdiff_t c = 0; c < nc; ++c) total += sums[c];
+    for (std::size_t c = 0; c < cols_.size(); ++c) total += sums[c];
     return total * grid_.dz() / static_cast<double>(cols_.size());
   }
 
+  /// Adds f w to n, with w = n exp(-100 (n - n_half)^2) (largest in the layer), so that the
+  /// column mass is the target again. One sweep computes w and, from the column just
+  /// written (in L1), the column integrals of n and w — in the order of column_integral,
+  /// so the result is that of the separate integrals bit for bit; a second adds f w.
   void renormalise_mass(bool initial) {
     double* n = st_.fields[Fi::n].data();
-    const double m = column_mass();
-    const double target = st_.mass_target;
-    if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
-      fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " +
-            std::to_string(target) + ")");
-    }
-    const double deficit = target - m;
-    diag_.last_mass_correction = deficit;
-    if (!initial)
-      diag_.max_abs_mass_correction = std::max(diag_.max_abs_mass_correction, std::abs(deficit));
     double nhalf = 0.5;
     if constexpr (requires { Model::nu_max; Model::volume; })
       nhalf = 0.5 * Model::nu_max / Model::volume;  // ν ≈ ν_max/2 (0.6207 for spheres)
@@ -782,6 +807,9 @@ class ReferenceEngine {
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
     [[maybe_unused]] const int nt = nthreads();
     double* w = tmp1_.data();
+    std::vector<double> sums(2 * cols_.size());
+    double* sn = sums.data();
+    double* sw = sn + cols_.size();
     SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
     for (std::ptrdiff_t c = 0; c < nc; ++c) {
       const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
@@ -794,8 +822,26 @@ class ReferenceEngine {
         const double x = n[b + k] - nhalf;
         w[b + k] = n[b + k] * std::exp(-100.0 * x * x);
       }
+      const double *ncol = n + b, *wcol = w + b;
+      double a = 0.5 * (ncol[0] + ncol[nz - 1]), e = 0.5 * (wcol[0] + wcol[nz - 1]);
+      for (std::size_t q = 1; q + 1 < nz; ++q) {
+        a += ncol[q];
+        e += wcol[q];
+      }
+      sn[c] = a;
+      sw[c] = e;
     }
-    const double W = column_integral(w);
+    const double m = mean_of_columns(sn);
+    const double target = st_.mass_target;
+    if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
+      fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " +
+            std::to_string(target) + ")");
+    }
+    const double deficit = target - m;
+    diag_.last_mass_correction = deficit;
+    if (!initial)
+      diag_.max_abs_mass_correction = std::max(diag_.max_abs_mass_correction, std::abs(deficit));
+    const double W = mean_of_columns(sw);
     if (!(W > 0.0)) return;
     const double f = deficit / W;
     SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
@@ -911,6 +957,7 @@ class ReferenceEngine {
   Array p_, src_, tmp1_, s_, a_;
   std::array<Array, D> su_;  // the flux-form smoothing's horizontal passes (D > 1)
   std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
+  std::vector<std::uint32_t> negative_;  // per column: T < 0 nodes after the smoothing
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
   // compact vertical diffusion: coefficients and remainders of the vertical fluxes
