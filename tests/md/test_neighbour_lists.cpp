@@ -22,7 +22,7 @@ TEST_CASE_TEMPLATE("skin exit time: exact for g = 0, never late under gravity (1
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int late = 0, inexact = 0, zero = 0;
   for (int c = 0; c < 100000; ++c) {
-    const double delta = 0.05 + 0.3 * (0.5 + 0.5 * u(gen));
+    const double delta = 0.05 + 0.45 * (0.5 + 0.5 * u(gen));
     Vec<d> dd, v;
     for (int a = 0; a < d; ++a) {
       dd[a] = u(gen);
@@ -86,7 +86,9 @@ Params<d, restitution::Elastic> bulk(int N, double nu, double skin) {
 }
 
 /// The list invariant against all pairs: j in i's list iff i in j's iff the centres are
-/// closer than σ + 2δ; every particle within δ of its centre. Returns violations.
+/// closer than σ + 2δ, each once (the list's length is the number of such pairs); every
+/// particle within δ of its centre (to 1e-12σ, below the lists' round-off margin of
+/// ≈ 1e-9σ). Returns violations.
 template <class Sim>
 int list_violations(const Sim& sim) {
   constexpr int d = Sim::dim;
@@ -97,8 +99,9 @@ int list_violations(const Sim& sim) {
   int bad = 0;
   for (int i = 0; i < N; ++i) {
     Vec<d> off = now[i].r - sim.skin_centre(i);
-    if (off.norm() > skin * (1.0 + 1e-9)) ++bad;
+    if (off.norm() > skin + 1e-12) ++bad;
     const auto li = sim.neighbour_list(i);
+    std::size_t within = 0;
     for (int j = 0; j < N; ++j) {
       if (j == i) continue;
       Vec<d> dc = sim.skin_centre(i) - sim.skin_centre(j);
@@ -112,9 +115,14 @@ int list_violations(const Sim& sim) {
       const bool back = std::find(lj.begin(), lj.end(), i) != lj.end();
       const double dist = dc.norm();
       // pairs within 1e-9 of the reach may be listed either way (the round-off margin)
-      if (std::abs(dist - reach) < 1e-9) continue;
+      if (std::abs(dist - reach) < 1e-9) {
+        within += listed ? 1 : 0;
+        continue;
+      }
+      within += dist < reach ? 1 : 0;
       if (listed != (dist < reach) || listed != back) ++bad;
     }
+    if (li.size() != within) ++bad;  // duplicates or stale entries
   }
   return bad;
 }
@@ -172,6 +180,31 @@ TEST_CASE_TEMPLATE("neighbour lists: invariant, conservation and the cell-list r
   }
 }
 
+// The largest skin in the smallest box it is allowed in (three cells of σ + 2δ = 2σ per
+// axis): listed pairs are up to 1 + 4δ = 3σ apart along an axis between rebuilds, just
+// under half the box, so the minimum image still picks the right partner image.
+TEST_CASE("neighbour lists: skin 0.5 in a 6.1-sigma box follows the cell-list run") {
+  const double L = 6.1;
+  Params<3, restitution::Elastic> p;
+  p.layer = Layer<3>::with_particles({L, L}, L, 130);  // ν = 0.30
+  p.gravity = 0.0;
+  p.skin = 0.5;
+  p.seed = 7;
+  ShellBox<3> s(p);
+  CellBox<3> c(p);
+  s.run_collisions(2000);
+  const double t1 = s.time() + 1e-9;
+  s.run_until(t1);
+  c.run_until(t1);
+  CHECK(s.counters().pair == c.counters().pair);
+  CHECK(s.counters().cell > 100);
+  CHECK(max_position_difference(s, c) < 1e-8);
+  CHECK(list_violations(s) == 0);
+  s.run_collisions(20000);
+  CHECK(list_violations(s) == 0);
+  CHECK(check_configuration(s).ok(1e-9));
+}
+
 TEST_CASE("neighbour lists under gravity: the vibrated layer as with cell lists") {
   using Shell = EventDriven<3, restitution::VelocityDependent, queue::Calendar,
                             walls::PlateCeiling, neighbours::Shell>;
@@ -194,7 +227,7 @@ TEST_CASE("neighbour lists under gravity: the vibrated layer as with cell lists"
     CHECK(s.counters().plate == c.counters().plate);
     CHECK(max_position_difference(s, c) < 1e-8);
     CHECK(list_violations(s) == 0);
-    // long: a few cycles of the driven layer; the plate's momentum and the invariant
+    // long: a few cycles of the driven layer; the invariant, no overlap
     s.run_cycles(3);
     CHECK(list_violations(s) == 0);
     CHECK(check_configuration(s).ok(1e-9));
@@ -232,13 +265,13 @@ TEST_CASE("neighbour lists: heap = calendar; synchronize and restore continue bi
 
 TEST_CASE("neighbour lists: bad skin or a box too small for it is refused by name") {
   auto p = bulk<3>(100, 0.3, 0.1);
-  for (const double bad : {0.0, -0.1, 2.5, std::nan("")}) {
+  for (const double bad : {0.0, -0.1, 0.51, 2.5, std::nan("")}) {
     p.skin = bad;
     CHECK_THROWS_WITH_AS(ShellBox<3>{p}, doctest::Contains("skin"), InvalidParameter);
   }
-  // L = 7.5: fine for cells of width σ, too small for three cells of σ + 2δ = 3
-  p = bulk<3>(100, 0.3, 1.0);
-  p.layer = Layer<3>::with_particles({7.5, 7.5}, 7.5, 100);
+  // L = 5.5: fine for cells of width σ, too small for three cells of σ + 2δ = 2
+  p = bulk<3>(100, 0.3, 0.5);
+  p.layer = Layer<3>::with_particles({5.5, 5.5}, 5.5, 100);
   CHECK_NOTHROW(CellBox<3>{p});
   CHECK_THROWS_WITH_AS(ShellBox<3>{p}, doctest::Contains("periodic axes need 3 cells"),
                        InvalidParameter);

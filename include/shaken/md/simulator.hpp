@@ -83,7 +83,7 @@ struct Params {
   std::int64_t sample_count = -1;  ///< number of samples (-1: unlimited)
   double cycle_period = 0.0;       ///< cycle length for budget/sync (0: 2π/ω if the plate moves)
   int sync_every_cycles = 0;       ///< synchronize() every k cycles (0: never)
-  double skin = 0.2;               ///< neighbours::Shell: skin radius δ (σ), in (0, 2]
+  double skin = 0.2;               ///< neighbours::Shell: skin radius δ (σ), in (0, 0.5]
 
   void validate(bool periodic_vertical) const {
     layer.validate();
@@ -97,7 +97,10 @@ struct Params {
     require_non_negative("cycle_period", cycle_period);
     if (sync_every_cycles < 0)
       throw InvalidParameter("sync_every_cycles", std::to_string(sync_every_cycles), "[0, inf)");
-    if (!(skin > 0.0 && skin <= 2.0)) throw InvalidParameter("skin", skin, "(0, 2]");
+    // δ <= 1/2: a listed pair's separation along an axis, |c_i - c_j| + 2δ < 1 + 4δ, stays
+    // below half the shortest box the cells allow, 3(1 + 2δ), so its minimum image is the
+    // right one (docs/md.md)
+    if (!(skin > 0.0 && skin <= 0.5)) throw InvalidParameter("skin", skin, "(0, 0.5]");
     if (periodic_vertical) {
       if (gravity != 0.0) throw InvalidParameter("gravity", gravity, "{0} in a periodic box");
       if (plate.amplitude != 0.0)
@@ -207,7 +210,7 @@ class EventDriven {
     if constexpr (shell) {
       skin_ = p_.skin;
       // contact needs |c_i - c_j| <= σ + 2δ; the margin covers round-off at the sphere
-      reach2_ = (1.0 + 2.0 * skin_) * (1.0 + 2.0 * skin_) * (1.0 + 1e-12);
+      reach2_ = (1.0 + 2.0 * skin_) * (1.0 + 2.0 * skin_) * (1.0 + 1e-9);
       cells_ = CellList<Dim>(len, per, s.particles.size(), 1.0 + 2.0 * skin_);
       centre_.assign(s.particles.size(), Vec<Dim>::Zero());
       nn_.assign(s.particles.size(), 0);
@@ -653,7 +656,7 @@ class EventDriven {
       if (a == Dim - 1 && !periodic_vertical) break;
       const double L = cells_.length(a);
       if (p.r[a] < 0.0) p.r[a] += L;
-      else if (p.r[a] >= L) p.r[a] -= L;
+      if (p.r[a] >= L) p.r[a] -= L;  // (as synchronize(): -tiny + L may round to L)
     }
     std::int32_t* li = list_of(i);
     for (int k = 0; k < nn_[i]; ++k) {  // i leaves its old neighbours' lists
