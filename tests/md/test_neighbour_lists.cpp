@@ -146,6 +146,20 @@ double max_position_difference(const A& a, const B& b) {
   return m;
 }
 
+/// Runs the lists' simulator s for `collisions` collisions and the cells' c to the same
+/// time (a hair past s's last collision, beyond c's round-off in its time); an independent
+/// neighbour search must give the same collisions and trajectories (to round-off grown by
+/// a few collisions per particle of chaos).
+template <class A, class B>
+void check_same_trajectory(A& s, B& c, std::uint64_t collisions) {
+  s.run_collisions(collisions);
+  const double t1 = s.time() + 1e-9;
+  s.run_until(t1);
+  c.run_until(t1);
+  CHECK(s.counters().pair == c.counters().pair);
+  CHECK(max_position_difference(s, c) < 1e-8);
+}
+
 }  // namespace
 
 TEST_CASE_TEMPLATE("neighbour lists: invariant, conservation and the cell-list run's trajectory",
@@ -161,13 +175,7 @@ TEST_CASE_TEMPLATE("neighbour lists: invariant, conservation and the cell-list r
       CellBox<d> c(p);
       CHECK(list_violations(s) == 0);
       const double e0 = s.energy();
-      // a few collisions per particle: the two runs agree to round-off, grown by chaos
-      s.run_collisions(static_cast<std::uint64_t>(2 * N));
-      const double t1 = s.time() + 1e-9;  // past the last collision's round-off in c
-      s.run_until(t1);
-      c.run_until(t1);
-      CHECK(s.counters().pair == c.counters().pair);
-      CHECK(max_position_difference(s, c) < 1e-8);
+      check_same_trajectory(s, c, static_cast<std::uint64_t>(2 * N));
       CHECK(list_violations(s) == 0);
       // longer: conservation, no overlap, the invariant still holds
       s.run_collisions(20000);
@@ -192,13 +200,8 @@ TEST_CASE("neighbour lists: skin 0.5 in a 6.1-sigma box follows the cell-list ru
   p.seed = 7;
   ShellBox<3> s(p);
   CellBox<3> c(p);
-  s.run_collisions(2000);
-  const double t1 = s.time() + 1e-9;
-  s.run_until(t1);
-  c.run_until(t1);
-  CHECK(s.counters().pair == c.counters().pair);
+  check_same_trajectory(s, c, 2000);
   CHECK(s.counters().cell > 100);
-  CHECK(max_position_difference(s, c) < 1e-8);
   CHECK(list_violations(s) == 0);
   s.run_collisions(20000);
   CHECK(list_violations(s) == 0);
