@@ -5,10 +5,10 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs; about 50-55 minutes on 2 cores, 2991 s
-#                             on 2026-12-16 16:04-16:54: step 1 4.5 min, step 2 20 min (its
-#                             two 250-cycle continuum runs 18 and 13 min), step 3 1 min,
-#                             step 4 24 min)
+#   scripts/test.sh           all four (what CI runs; about 50-55 minutes on 2 cores, 3202 s
+#                             on 2026-12-16 19:10-20:04: step 1 5 min, step 2 20 min (its
+#                             two 250-cycle continuum runs 18.5 and 12 min), step 3 1 min,
+#                             step 4 27.5 min)
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
