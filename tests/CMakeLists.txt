@@ -15,8 +15,11 @@ function(shaken_add_tests name)
   target_link_libraries(${name} PRIVATE shaken_test_main shaken::shaken doctest::doctest
                                         shaken_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  # A ctest entry whose filter matches no test case would pass without running anything
+  # (doctest exits 0; a ';' in a case name is a CMake list separator and cuts the filter):
+  # its "test cases: 0" summary fails it instead.
   doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL}
-                         ${ARG_PROPERTIES})
+                         FAIL_REGULAR_EXPRESSION "test cases: 0 [|]" ${ARG_PROPERTIES})
 endfunction()
 
 # Every public header compiles on its own (one generated translation unit per header).

@@ -29,7 +29,7 @@ TEST_CASE("sub-grid peak of a Gaussian between nodes is recovered to 0.05 dz") {
   }
 }
 
-TEST_CASE("z_max at a wall node is the node itself; interior peaks use the parabola vertex") {
+TEST_CASE("z_max at a wall node is the node itself, interior peaks use the parabola vertex") {
   const UniformGrid g{0.0, 0.5, 10};
   std::vector<double> nu{0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.0, 0.0, 0.0, 0.0};
   CHECK(height_of_maximum(g, nu) == 0.0);

@@ -166,7 +166,7 @@ TEST_CASE("the dissipation of u and T damps their 2dz modes at 16 eps4 lambda/dz
 // acts and the first step changes T through the dissipation alone) the fourth difference
 // alone undershoots on the cold side (by ≈ c_s Δt ε₄/Δz ≈ 1.5e-6 here), while with the
 // sensor's second difference (κ₂ = 1/4) no node falls below the cold value.
-TEST_CASE("the sensor-switched dissipation of T does not undershoot at a jump; the fourth difference does") {
+TEST_CASE("the sensor-switched dissipation of T does not undershoot at a jump, the fourth difference does") {
   const int nodes_jump = 161, jump = 80;
   std::vector<double> z, n, T, u;
   for (int k = 0; k < nodes_jump; ++k) {

@@ -7,7 +7,7 @@
 
 using namespace shaken::io;
 
-TEST_CASE("CSV round trip is exact; non-finite values become empty (masked) fields") {
+TEST_CASE("CSV round trip is exact, non-finite values become empty (masked) fields") {
   Table t;
   t.add("z", {0.0, 0.25, 1.0 / 3.0});
   t.add("nu", {0.1, std::numeric_limits<double>::quiet_NaN(), 6.02214076e23});

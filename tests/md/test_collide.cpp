@@ -45,7 +45,7 @@ TEST_CASE("slow collision |v_n| = 0.5 uses eps = 0.940540") {
   CHECK(v1[0] == 0.3);  // tangential unchanged
 }
 
-TEST_CASE("plate: v_z = -3 at w = +1 gives 4.6; ceiling reflects with w = 0") {
+TEST_CASE("plate: v_z = -3 at w = +1 gives 4.6, ceiling reflects with w = 0") {
   double vz = -3.0;
   const auto o = collide_wall(vz, 1.0, 1.0, restitution::VelocityDependent{0.9, 1.0});
   CHECK(o.collided);

@@ -96,7 +96,7 @@ TEST_CASE_TEMPLATE("queue as a simulation uses it: interleaved push and pop (hol
   CHECK(q.size() == ref.size() - head);
 }
 
-TEST_CASE_TEMPLATE("queue clear and reuse; times far apart; single element", Q,
+TEST_CASE_TEMPLATE("queue clear and reuse, times far apart, single element", Q,
                    queue::BinaryHeap, queue::Calendar) {
   Q q;
   q.push(ev(1e6, 1));

@@ -129,7 +129,7 @@ TEST_CASE_TEMPLATE("identical event sequence with the binary heap and the calend
   CHECK(a.counters().same_time == 0);
 }
 
-TEST_CASE("synchronize at a fixed cadence; restore from state continues bit-identically") {
+TEST_CASE("synchronize at a fixed cadence, restore from state continues bit-identically") {
   Params<3> p;
   p.layer = Layer<3>::from_poured_depth({8.0, 8.0}, 100.0, 4.3);
   p.plate = Shaking::from_S_Gamma(8.0, 28.3, 4.3).plate();

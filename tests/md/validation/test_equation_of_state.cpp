@@ -60,7 +60,7 @@ TEST_CASE("1-D Tonks gas: Z = 1/(1 - nu) within 1 %") {
   }
 }
 
-TEST_CASE("2-D Henderson: Z = (1 + phi^2/8)/(1 - phi)^2 within 2 %; omega_c; chi-free") {
+TEST_CASE("2-D Henderson: Z = (1 + phi^2/8)/(1 - phi)^2 within 2 %, omega_c, chi-free") {
   for (double phi : {0.1, 0.2, 0.3, 0.4, 0.5}) {
     const auto m = run_gas<2>(1600, phi, 1000000);
     const double Zh = (1 + phi * phi / 8) / ((1 - phi) * (1 - phi));
@@ -75,7 +75,7 @@ TEST_CASE("2-D Henderson: Z = (1 + phi^2/8)/(1 - phi)^2 within 2 %; omega_c; chi
   }
 }
 
-TEST_CASE("3-D Carnahan-Starling: Z within 1.5 % for nu <= 0.4; omega_c; chi-free") {
+TEST_CASE("3-D Carnahan-Starling: Z within 1.5 % for nu <= 0.4, omega_c, chi-free") {
   for (double nu : {0.1, 0.2, 0.3, 0.4}) {
     const auto m = run_gas<3>(1500, nu, 1000000);
     const double Zcs = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
@@ -90,7 +90,7 @@ TEST_CASE("3-D Carnahan-Starling: Z within 1.5 % for nu <= 0.4; omega_c; chi-fre
   }
 }
 
-TEST_CASE("3-D Carnahan-Starling with neighbour lists (skin 0.2): Z within 1.5 %; chi-free") {
+TEST_CASE("3-D Carnahan-Starling with neighbour lists (skin 0.2): Z within 1.5 %, chi-free") {
   for (double nu : {0.2, 0.4}) {
     const auto m = run_gas<3, neighbours::Shell>(1500, nu, 1000000, 0.2);
     const double Zcs = (1 + nu + nu * nu - nu * nu * nu) / std::pow(1 - nu, 3);
