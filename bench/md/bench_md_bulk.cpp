@@ -3,6 +3,8 @@
 // 1000 * skin of the neighbour lists).
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include <cmath>
 
 #include <shaken/md/queue/binary_heap.hpp>
@@ -11,7 +13,7 @@
 namespace md = shaken::md;
 
 template <class Queue, class Neighbours>
-static void run_bulk(benchmark::State& state, double skin) {
+static void run_bulk(benchmark::State& state, std::optional<double> skin = {}) {
   using Sim = md::EventDriven<3, md::restitution::Elastic, Queue, md::walls::Periodic, Neighbours>;
   const auto N = state.range(0);
   const double nu = static_cast<double>(state.range(1)) / 1000.0;
@@ -19,7 +21,7 @@ static void run_bulk(benchmark::State& state, double skin) {
   typename Sim::params_type p;
   p.layer = shaken::Layer<3>::with_particles({L, L}, L, N);
   p.gravity = 0.0;
-  p.skin = skin;
+  if (skin) p.skin = *skin;  // (the lists only)
   Sim sim(p);
   sim.run_collisions(static_cast<std::uint64_t>(10 * N));  // melt the lattice
   const auto c0 = sim.counters();
@@ -35,7 +37,7 @@ static void run_bulk(benchmark::State& state, double skin) {
 }
 template <class Queue>
 static void BM_bulk(benchmark::State& state) {
-  run_bulk<Queue, md::neighbours::Cells>(state, 0.1);
+  run_bulk<Queue, md::neighbours::Cells>(state);
 }
 static void BM_bulk_shell(benchmark::State& state) {
   run_bulk<md::queue::Calendar, md::neighbours::Shell>(state,

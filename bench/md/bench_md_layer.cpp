@@ -4,6 +4,8 @@
 // BM_reference_layer_shell: 1000 * skin of the neighbour lists (no synchronisation).
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include <shaken/core/shaking.hpp>
 #include <shaken/md/queue/binary_heap.hpp>
 #include <shaken/md/simulator.hpp>
@@ -11,14 +13,14 @@
 namespace md = shaken::md;
 
 template <class Queue, class Neighbours = md::neighbours::Cells>
-static void run_layer(benchmark::State& state, int sync, double skin) {
+static void run_layer(benchmark::State& state, int sync, std::optional<double> skin = {}) {
   const auto sh = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);
   md::Params<3> p;
   p.layer = shaken::Layer<3>::from_poured_depth({22.0, 22.0}, 320.0, 4.30);
   p.plate = sh.plate();
   p.restitution = {0.9, 1.0};
   p.sync_every_cycles = sync;
-  p.skin = skin;
+  if (skin) p.skin = *skin;  // (the lists only)
   md::EventDriven<3, md::restitution::VelocityDependent, Queue, md::walls::PlateCeiling, Neighbours>
       sim(p);
   sim.run_cycles(150);  // settle (the study's transient)
@@ -37,7 +39,7 @@ static void run_layer(benchmark::State& state, int sync, double skin) {
 }
 template <class Queue>
 static void BM_reference_layer(benchmark::State& state) {
-  run_layer<Queue>(state, static_cast<int>(state.range(0)), 0.1);
+  run_layer<Queue>(state, static_cast<int>(state.range(0)));
 }
 static void BM_reference_layer_shell(benchmark::State& state) {
   run_layer<md::queue::Calendar, md::neighbours::Shell>(

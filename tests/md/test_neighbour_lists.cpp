@@ -180,6 +180,10 @@ TEST_CASE_TEMPLATE("neighbour lists: invariant, conservation and the cell-list r
       // longer: conservation, no overlap, the invariant still holds
       s.run_collisions(20000);
       CHECK(s.counters().cell > 0);
+      // g = 0: every skin event is the exact exit, so every one rebuilds (a re-check here
+      // would mean an early exit time)
+      CHECK(s.skin_counts().rebuilds == s.counters().cell);
+      CHECK(s.skin_counts().rechecks == 0);
       CHECK(list_violations(s) == 0);
       CHECK(s.momentum().norm() < 1e-11);
       CHECK(std::abs(s.energy() - e0) / e0 < 1e-11);
@@ -230,15 +234,23 @@ TEST_CASE("neighbour lists under gravity: the vibrated layer as with cell lists"
     CHECK(s.counters().plate == c.counters().plate);
     CHECK(max_position_difference(s, c) < 1e-8);
     CHECK(list_violations(s) == 0);
-    // long: a few cycles of the driven layer; the invariant, no overlap
+    // long: a few cycles of the driven layer; the invariant, no overlap; both kinds of
+    // skin event ran (under gravity the exit time is a lower bound, so some events find
+    // the particle still within δ/2 of its centre and only re-check)
     s.run_cycles(3);
+    const SkinCounts k = s.skin_counts();
+    CAPTURE(k.rebuilds);
+    CAPTURE(k.rechecks);
+    CHECK(k.rebuilds > 1000);
+    CHECK(k.rechecks > 0);
+    CHECK(k.rebuilds + k.rechecks == s.counters().cell);
     CHECK(list_violations(s) == 0);
     CHECK(check_configuration(s).ok(1e-9));
     CHECK(s.counters().same_time == 0);
   }
 }
 
-TEST_CASE("neighbour lists: heap = calendar; synchronize and restore continue bit-identically") {
+TEST_CASE("neighbour lists: heap = calendar, synchronize and restore continue bit-identically") {
   using Cal = EventDriven<3, restitution::VelocityDependent, queue::Calendar,
                           walls::PlateCeiling, neighbours::Shell>;
   using Heap = EventDriven<3, restitution::VelocityDependent, queue::BinaryHeap,

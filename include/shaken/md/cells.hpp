@@ -37,6 +37,7 @@ class CellList {
     const double w = min_width * 1.000001;
     for (int a = 0; a < Dim; ++a) {
       len_[a] = lengths[a];
+      inv_len_[a] = 1.0 / lengths[a];
       periodic_[a] = periodic[a];
       n_[a] = static_cast<int>(std::floor(lengths[a] / w));
       if (n_[a] < 1) n_[a] = 1;
@@ -59,19 +60,12 @@ class CellList {
     prev_.assign(n_particles, -1);
     cell_.assign(n_particles, 0);
     coord_.assign(n_particles, {});
-    // Neighbour offsets {-1, 0, 1}^Dim.
-    for (int k = 0; k < n_neighbours; ++k) {
-      int rem = k;
-      for (int a = 0; a < Dim; ++a) {
-        offsets_[k][a] = rem % 3 - 1;
-        rem /= 3;
-      }
-    }
   }
 
   int cells(int a) const noexcept { return n_[a]; }
   double width(int a) const noexcept { return w_[a]; }
   double length(int a) const noexcept { return len_[a]; }
+  double inv_length(int a) const noexcept { return inv_len_[a]; }
   bool periodic(int a) const noexcept { return periodic_[a]; }
   std::size_t n_cells() const noexcept { return first_.size(); }
   const std::array<int, Dim>& coord(int i) const noexcept { return coord_[i]; }
@@ -138,72 +132,18 @@ class CellList {
   const Slots& first(int flat) const noexcept { return first_[flat]; }
 
   /// Calls f(flat, shift) for every existing cell of the 3^Dim around cell c, where shift
-  /// is the periodic image offset to add to the positions of that cell's particles.
+  /// is the periodic image offset to add to the positions of that cell's particles. The
+  /// order is that of the offsets {-1, 0, 1}^Dim with axis 0 fastest.
   template <class F>
   void for_neighbour_cells(const std::array<int, Dim>& c, F&& f) const {
-    // Per axis: the three neighbouring coordinates (wrapped), their image shifts and
-    // whether they exist; then the 3^Dim combinations.
-    int idx[Dim][3];
-    double sh[Dim][3];
-    bool ok[Dim][3];
-    for (int a = 0; a < Dim; ++a)
-      for (int o = 0; o < 3; ++o) {
-        int x = c[a] + o - 1;
-        double s = 0.0;
-        bool valid = true;
-        if (x < 0) {
-          valid = periodic_[a];
-          x += n_[a];
-          s = -len_[a];
-        } else if (x >= n_[a]) {
-          valid = periodic_[a];
-          x -= n_[a];
-          s = len_[a];
-        }
-        idx[a][o] = x * stride_[a];
-        sh[a][o] = s;
-        ok[a][o] = valid;
-      }
-    for (int k = 0; k < n_neighbours; ++k) {
-      int flat = 0;
-      Vec<Dim> shift;
-      bool skip = false;
-      for (int a = 0; a < Dim; ++a) {
-        const int o = offsets_[k][a] + 1;
-        skip = skip || !ok[a][o];
-        flat += idx[a][o];
-        shift[a] = sh[a][o];
-      }
-      if (skip) continue;
-      f(flat, shift);
-    }
+    for_cells_around(c, -1, 0, f);
   }
 
   /// Like for_neighbour_cells, but only the slab of cells at offset `dir` along `axis` (the
   /// cells that came into range after a move of the centre cell by `dir` along `axis`).
   template <class F>
   void for_slab_cells(const std::array<int, Dim>& c, int axis, int dir, F&& f) const {
-    for (int k = 0; k < n_neighbours; ++k) {
-      if (offsets_[k][axis] != dir) continue;
-      int flat = 0;
-      Vec<Dim> shift = Vec<Dim>::Zero();
-      bool skip = false;
-      for (int a = 0; a < Dim; ++a) {
-        int x = c[a] + offsets_[k][a];
-        if (x < 0) {
-          if (!periodic_[a]) { skip = true; break; }
-          x += n_[a];
-          shift[a] = -len_[a];
-        } else if (x >= n_[a]) {
-          if (!periodic_[a]) { skip = true; break; }
-          x -= n_[a];
-          shift[a] = len_[a];
-        }
-        flat += x * stride_[a];
-      }
-      if (skip) continue;
-      f(flat, shift);
-    }
+    for_cells_around(c, axis, dir, f);
   }
 
   /// Calls f(j, shift) for every particle j in the 3^Dim cells around cell c, where shift
@@ -224,6 +164,50 @@ class CellList {
   }
 
  private:
+  /// The cells around c in the order of for_neighbour_cells (axis 0 fastest), along
+  /// `axis` (if >= 0) only those at offset `dir`. Per axis, the three neighbouring
+  /// coordinates (wrapped), their image shifts and whether they exist are tabulated once;
+  /// the 3^Dim combinations are then nested loops (no per-cell table walk).
+  template <class F>
+  void for_cells_around(const std::array<int, Dim>& c, int axis, int dir, F& f) const {
+    Axes t;
+    for (int a = 0; a < Dim; ++a)
+      for (int o = 0; o < 3; ++o) {
+        int x = c[a] + o - 1;
+        double s = 0.0;
+        bool valid = a != axis || o == dir + 1;
+        if (x < 0) {
+          valid = valid && periodic_[a];
+          x += n_[a];
+          s = -len_[a];
+        } else if (x >= n_[a]) {
+          valid = valid && periodic_[a];
+          x -= n_[a];
+          s = len_[a];
+        }
+        t.idx[a][o] = x * stride_[a];
+        t.shift[a][o] = s;
+        t.ok[a][o] = valid;
+      }
+    Vec<Dim> shift;
+    visit_cells<Dim - 1>(t, 0, shift, f);
+  }
+  struct Axes {
+    int idx[Dim][3];
+    double shift[Dim][3];
+    bool ok[Dim][3];
+  };
+  template <int A, class F>
+  static void visit_cells(const Axes& t, int flat, Vec<Dim>& shift, F& f) {
+#pragma GCC unroll 3
+    for (int o = 0; o < 3; ++o) {
+      if (!t.ok[A][o]) continue;
+      shift[A] = t.shift[A][o];
+      if constexpr (A == 0) f(flat + t.idx[0][o], static_cast<const Vec<Dim>&>(shift));
+      else visit_cells<A - 1>(t, flat + t.idx[A][o], shift, f);
+    }
+  }
+
   static constexpr Slots empty_slots() noexcept {
     Slots s{};
     s.fill(-1);
@@ -239,10 +223,9 @@ class CellList {
     }
   }
 
-  std::array<double, Dim> len_{}, w_{}, inv_w_{};
+  std::array<double, Dim> len_{}, inv_len_{}, w_{}, inv_w_{};
   std::array<int, Dim> n_{}, stride_{};
   std::array<bool, Dim> periodic_{};
-  std::array<std::array<int, Dim>, n_neighbours> offsets_{};
   std::vector<Slots> first_;
   std::vector<std::int32_t> next_, prev_, cell_;
   std::vector<std::array<int, Dim>> coord_;

@@ -17,6 +17,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -126,6 +127,13 @@ struct Counters {
   std::uint64_t events() const noexcept { return pair + plate + ceiling + cell + sample + cycle; }
 };
 
+/// neighbours::Shell: what the skin events did. A skin event with the particle at least
+/// δ/2 from its centre rebuilds its list; one that finds it nearer (possible only under
+/// gravity, where the exit time is a lower bound) re-checks: it only re-schedules.
+struct SkinCounts {
+  std::uint64_t rebuilds = 0, rechecks = 0;
+};
+
 /// Cumulative momentum and energy bookkeeping (m = g = σ = 1 unless g is changed).
 struct Diagnostics {
   double plate_impulse = 0.0;    ///< Σ momentum delivered by the plate to the particles (up)
@@ -203,15 +211,11 @@ class EventDriven {
     }
     len[Dim - 1] = p_.layer.height;
     per[Dim - 1] = periodic_vertical;
-    for (int a = 0; a < Dim; ++a) {
-      len_[a] = len[a];
-      inv_len_[a] = 1.0 / len[a];
-    }
     if constexpr (shell) {
-      skin_ = p_.skin;
+      const double skin = p_.skin;
       // contact needs |c_i - c_j| <= σ + 2δ; the margin covers round-off at the sphere
-      reach2_ = (1.0 + 2.0 * skin_) * (1.0 + 2.0 * skin_) * (1.0 + 1e-9);
-      cells_ = CellList<Dim>(len, per, s.particles.size(), 1.0 + 2.0 * skin_);
+      reach2_ = (1.0 + 2.0 * skin) * (1.0 + 2.0 * skin) * (1.0 + 1e-9);
+      cells_ = CellList<Dim>(len, per, s.particles.size(), 1.0 + 2.0 * skin);
       centre_.assign(s.particles.size(), Vec<Dim>::Zero());
       nn_.assign(s.particles.size(), 0);
       ncap_ = 16;
@@ -335,6 +339,12 @@ class EventDriven {
     requires shell
   {
     return centre_[i];
+  }
+  /// neighbours::Shell: the skin events since construction (not saved in State).
+  const SkinCounts& skin_counts() const noexcept
+    requires shell
+  {
+    return skin_counts_;
   }
   const Queue& queue() const noexcept { return queue_; }
   std::size_t size() const noexcept { return ps_.size(); }
@@ -481,19 +491,28 @@ class EventDriven {
         ks = scratch_f_.data();
       }
     };
+    // room for every cell's S-entry block: cap >= n + S × (cells still to come) holds
+    // throughout (a block adds at most S; an overflowing cell restores it)
+    constexpr int S = CellList<Dim>::slots;
+    constexpr std::size_t all_blocks = CellList<Dim>::n_neighbours * S;
+    reserve(all_blocks);
     for_cells([&](int flat, const Vec<Dim>& shift) {
-      constexpr int S = CellList<Dim>::slots;
-      reserve(n + S);
       const int k = ncells++;
       // one scalar at a time: a vector copy of the callee's freshly stored shift is a
       // store-forwarding stall (~20 % of a scan)
       for (int a = 0; a < Dim; ++a) shifts_[a][k] = shift[a];
-      const typename CellList<Dim>::Slots first = cells_.first(flat);
-      for (int s = 0; s < S; ++s) {
-        js[n] = first[s];
-        ks[n] = k;
-        n += first[s] >= 0 ? 1 : 0;
-      }
+      // the record as one 16-byte block (members first, then the -1 padding), so its
+      // count is S minus the number of negative entries (sign bits)
+      static_assert(S == 4);
+      using V = std::int32_t __attribute__((vector_size(16)));
+      const typename CellList<Dim>::Slots& first = cells_.first(flat);
+      V rec;
+      std::memcpy(&rec, first.data(), sizeof(rec));
+      std::memcpy(js + n, &rec, sizeof(rec));
+      const V kk = V{} + k;
+      std::memcpy(ks + n, &kk, sizeof(kk));
+      const V neg = rec >> 31;  // -1 where negative
+      n += static_cast<std::size_t>(S + neg[0] + neg[1] + neg[2] + neg[3]);
       if (first[S - 1] >= 0) [[unlikely]] {
         for (int j = cells_.next(first[S - 1]); j >= 0; j = cells_.next(j)) {
           reserve(n + 1);
@@ -501,6 +520,7 @@ class EventDriven {
           ks[n] = k;
           ++n;
         }
+        reserve(n + all_blocks);
       }
     });
     return n;
@@ -522,7 +542,7 @@ class EventDriven {
     evaluate_pairs(i, n, nbr_.data() + static_cast<std::size_t>(i) * ncap_,
                    [&](std::size_t, int a, double dr) {
                      if (a == Dim - 1 && !periodic_vertical) return dr;
-                     return dr - len_[a] * std::nearbyint(dr * inv_len_[a]);
+                     return dr - cells_.length(a) * std::nearbyint(dr * cells_.inv_length(a));
                    });
   }
 
@@ -720,7 +740,7 @@ class EventDriven {
     EventKind kind = EventKind::cell;
     std::int32_t partner = -1;
     const auto& cc = cells_.coord(i);
-    if constexpr (shell) best = skin_exit_time<Dim>(p.r - centre_[i], p.v, g_, skin_);
+    if constexpr (shell) best = skin_exit_time<Dim>(p.r - centre_[i], p.v, g_, p_.skin);
     else for (int a = 0; a < Dim; ++a) {
       const double lo = cc[a] * cells_.width(a);
       const double hi = lo + cells_.width(a);
@@ -852,10 +872,12 @@ class EventDriven {
           // exact exit (g = 0) or, under gravity, the end of a lower bound: rebuild once the
           // particle is more than δ/2 from its centre, else only re-schedule (the next
           // bound then has at least δ/2 of room, so re-checks cannot pile up)
-          if ((a.r - centre_[i]).squaredNorm() >= 0.25 * skin_ * skin_) {
+          if ((a.r - centre_[i]).squaredNorm() >= 0.25 * p_.skin * p_.skin) {
+            ++skin_counts_.rebuilds;
             rebuild_list(i);
             predict(i);
           } else {
+            ++skin_counts_.rechecks;
             schedule(i);
           }
         } else {
@@ -912,8 +934,8 @@ class EventDriven {
   std::vector<std::int32_t> nbr_;
   std::vector<int> nn_;
   int ncap_ = 0;
-  double skin_ = 0.0, reach2_ = 0.0;
-  std::array<double, Dim> len_{}, inv_len_{};  // box lengths and their inverses
+  double reach2_ = 0.0;
+  SkinCounts skin_counts_{};
   CellList<Dim> cells_;
   Queue queue_{};
   std::uint64_t seq_ = 0;
