@@ -9,8 +9,15 @@ target_link_libraries(shaken_test_main PUBLIC shaken::shaken doctest::doctest sh
 # One executable per library folder; ctest sees one test per doctest case, named
 # "<label>/<case>" and labelled <label> (use label `validation` for long physics runs).
 # shaken_add_tests(<exe> LABEL <label> [PROPERTIES <ctest properties>...] SOURCES <files>...)
+# SHAKEN_BUILD_VALIDATION=OFF leaves out the executables labelled `validation` (the sanitize
+# preset: it does not run them, and building them under ASan cost minutes of CI time).
+option(SHAKEN_BUILD_VALIDATION "Build the long physics validation tests" ON)
+option(SHAKEN_HEADER_CHECK "Compile every public header on its own" ON)
 function(shaken_add_tests name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;PROPERTIES" ${ARGN})
+  if(ARG_LABEL STREQUAL "validation" AND NOT SHAKEN_BUILD_VALIDATION)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE shaken_test_main shaken::shaken doctest::doctest
                                         shaken_warnings)
@@ -32,8 +39,10 @@ foreach(h IN LISTS _headers)
   file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${h}>\n#include <${h}>\n")
   list(APPEND _tus ${tu})
 endforeach()
-add_library(shaken_header_check OBJECT ${_tus})
-target_link_libraries(shaken_header_check PRIVATE shaken::shaken shaken_warnings)
+if(SHAKEN_HEADER_CHECK)
+  add_library(shaken_header_check OBJECT ${_tus})
+  target_link_libraries(shaken_header_check PRIVATE shaken::shaken shaken_warnings)
+endif()
 
 foreach(dir core md hydro analysis io cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
