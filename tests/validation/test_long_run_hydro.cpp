@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 
 #include <doctest/doctest.h>
 
@@ -72,7 +73,7 @@ static int cycles_or(int fallback) {
   const char* env = std::getenv("SHAKEN_LONG_RUN_CYCLES");
   if (env == nullptr || *env == '\0') return fallback;
   const int c = std::atoi(env);
-  REQUIRE_MESSAGE(c >= 10, "SHAKEN_LONG_RUN_CYCLES must be an integer >= 10, got '" << env << "'");
+  REQUIRE_MESSAGE(c >= 10, "SHAKEN_LONG_RUN_CYCLES must be an integer >= 10, got '" << std::string(env) << "'");
   return c;
 }
 
