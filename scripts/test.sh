@@ -5,10 +5,14 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs; about 50-55 minutes on 2 cores, 3202 s
-#                             on 2026-12-16 19:10-20:04: step 1 5 min, step 2 20 min (its
-#                             two 250-cycle continuum runs 18.5 and 12 min), step 3 1 min,
-#                             step 4 27.5 min)
+#   scripts/test.sh           all four (what CI runs). On the 2-core AVX-512 machine 3202 s
+#                             (2026-12-16: step 1 5 min, step 2 20 min, step 3 1 min, step 4
+#                             27.5 min). On the 2-core Zen 3 machine (2026-12-17) step 1 290 s,
+#                             step 2 2816 s while its continuum long runs took 250 cycles
+#                             (2607 and 1666 s; now 150 and 130 cycles, about 1900 s
+#                             projected from the per-cycle cost), step 3 70 s, step 4 about
+#                             40 min (the validation executables and the header check are no
+#                             longer built there): about 75-80 minutes in all
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
