@@ -10,9 +10,9 @@
 #                             27.5 min). On the 2-core Zen 3 machine (2026-12-17) step 1 290 s,
 #                             step 2 2816 s while its continuum long runs took 250 cycles
 #                             (2607 and 1666 s; now 150 and 130 cycles, about 1900 s
-#                             projected from the per-cycle cost), step 3 70 s, step 4 about
-#                             40 min (the validation executables and the header check are no
-#                             longer built there): about 75-80 minutes in all
+#                             projected from the per-cycle cost), step 3 70 s, step 4 2864 s
+#                             (without the validation executables and the header check; build
+#                             28 min): about 85 minutes in all, close to CI's 90
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
