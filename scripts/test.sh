@@ -5,14 +5,14 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs). On the 2-core AVX-512 machine 3202 s
-#                             (2026-12-16: step 1 5 min, step 2 20 min, step 3 1 min, step 4
-#                             27.5 min). On the 2-core Zen 3 machine (2026-12-17) step 1 290 s,
-#                             step 2 2816 s while its continuum long runs took 250 cycles
-#                             (2607 and 1666 s; now 150 and 130 cycles, about 1900 s
-#                             projected from the per-cycle cost), step 3 70 s, step 4 2864 s
-#                             (without the validation executables and the header check; build
-#                             28 min): about 85 minutes in all, close to CI's 90
+#   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine
+#                             (2026-12-17) step 1 290 s; step 2 with the continuum long runs
+#                             at 150 and 130 cycles about 2200 s (CI's whole run at 076b234
+#                             took 5395 s, of which steps 1, 3, 4 were 290 + 70 + 2864 s);
+#                             step 3 70 s; step 4 876 s since the sanitize preset dropped
+#                             ASan's use-after-scope poisoning (build 742 s, 244 tests 134 s;
+#                             it was 2864 s): about 57 minutes in all. The AVX-512 machine
+#                             took 3202 s before these changes (2026-12-16).
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
