@@ -1,8 +1,9 @@
 // Long-run integrity of the continuum solver on the longest cases of the study, as `shake`
 // runs them: the reference column (scheme R) on its production grid Δz = 0.125 (physics.md
 // §6.12; docs/hydro.md, "Grid step"), Γ = 2.84, S = 50 and S = 8, for 150 and 130 of the
-// study's 250 cycles (the full length with SHAKEN_LONG_RUN_CYCLES=250, below), with the column mass and the output times of `shake` (M =
-// N/(L_x L_y) = 4.774793, 8 outputs per cycle). Every cycle: all fields finite, T >= 0,
+// study's 250 cycles (the full length with SHAKEN_LONG_RUN_CYCLES=250, below), with the
+// column mass and the output times of `shake` (M = N/(L_x L_y) = 4.774793, 8 outputs per
+// cycle). Every cycle: all fields finite, T >= 0,
 // n >= the density floor, and the column mass held at M. Scheme R's continuity equation is
 // not conservative; the renormalisation of physics.md §4.4 restores M before every step, so
 // the mass seen between steps differs from M by one step's drift. §6.11 bounds the
@@ -20,10 +21,12 @@
 // paper's Δz = 0.25 (one output per cycle, M = 4.7748) S = 50 had 4 (6.5e-7; in [RC]'s form
 // 15, the closure alone 255).
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <system_error>
 
 #include <doctest/doctest.h>
 
@@ -72,8 +75,11 @@ void long_run(double S, double Gamma, double M, int outputs_per_cycle, double dz
 static int cycles_or(int fallback) {
   const char* env = std::getenv("SHAKEN_LONG_RUN_CYCLES");
   if (env == nullptr || *env == '\0') return fallback;
-  const int c = std::atoi(env);
-  REQUIRE_MESSAGE(c >= 10, "SHAKEN_LONG_RUN_CYCLES must be an integer >= 10, got '" << std::string(env) << "'");
+  const std::string text(env);
+  int c = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), c);
+  REQUIRE_MESSAGE((ec == std::errc{} && end == text.data() + text.size() && c >= 10),
+                  "SHAKEN_LONG_RUN_CYCLES must be an integer >= 10, got '" << text << "'");
   return c;
 }
 

@@ -870,7 +870,7 @@ class EventDriven {
         record(e);
         if constexpr (shell) {
           // exact exit (g = 0) or, under gravity, the end of a lower bound: rebuild once the
-          // particle is more than δ/2 from its centre, else only re-schedule (the next
+          // particle is at least δ/2 from its centre, else only re-schedule (the next
           // bound then has at least δ/2 of room, so re-checks cannot pile up)
           if ((a.r - centre_[i]).squaredNorm() >= 0.25 * p_.skin * p_.skin) {
             ++skin_counts_.rebuilds;
