@@ -1,5 +1,6 @@
 // Simulator: exact single-particle event sequences (physics.md §6.4), queue equivalence,
 // checkpoint/resume, sampling, parameter validation.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -209,4 +210,89 @@ TEST_CASE("invalid parameters raise InvalidParameter") {
   State<3> s;
   s.particles.resize(5);
   CHECK_THROWS_AS((EventDriven<3>{p, s}), InvalidParameter);
+}
+
+// The whole scan (cells or lists, periodic images, the batched pair evaluation, the
+// candidate lists, stale events) against brute force: before each pair collision of an
+// elastic periodic box, the earliest contact over every pair and every image is computed
+// from the particles' current states with the pair_time() kernel; the simulator's next
+// collision must come at that time (to round-off) and change exactly that pair's velocities.
+namespace {
+template <int d, class Neighbours>
+void check_against_all_pairs(double nu, int N, int collisions) {
+  using Sim = EventDriven<d, restitution::Elastic, queue::Calendar, walls::Periodic, Neighbours>;
+  const double L = std::pow(N * DimTraits<d>::particle_volume() / nu, 1.0 / d);
+  typename Sim::params_type p;
+  p.layer = box_layer<d>(L, L, N);
+  p.gravity = 0.0;
+  p.seed = 11;
+  Sim sim(p);
+  sim.run_collisions(static_cast<std::uint64_t>(5 * N));  // melt the lattice
+  constexpr int images = d == 1 ? 3 : (d == 2 ? 9 : 27);
+  int checked = 0, wrong_time = 0, wrong_pair = 0, ties = 0;
+  double worst = 0.0;
+  for (int c = 0; c < collisions; ++c) {
+    const auto before = sim.particles_now();
+    const double t0 = sim.time();
+    double best = never, second = never;
+    int bi = -1, bj = -1;
+    for (int i = 0; i < N; ++i)
+      for (int j = i + 1; j < N; ++j) {
+        const Vec<d> dv = before[i].v - before[j].v;
+        for (int img = 0; img < images; ++img) {
+          Vec<d> dr = before[i].r - before[j].r;
+          for (int a = 0, k = img; a < d; ++a, k /= 3) dr[a] += L * (k % 3 - 1);
+          const double tau = pair_time<d>(dr, dv, 1.0);
+          if (tau < best) {
+            second = best;
+            best = tau;
+            bi = i;
+            bj = j;
+          } else if (tau < second) {
+            second = tau;
+          }
+        }
+      }
+    REQUIRE(best < never);
+    const auto pairs = sim.counters().pair;
+    const auto idle = sim.counters().not_approaching;
+    while (sim.counters().pair == pairs) REQUIRE(sim.step());
+    if (sim.counters().not_approaching != idle) continue;
+    ++checked;
+    const double err = std::abs(sim.time() - (t0 + best)) / std::max(1.0, t0 + best);
+    worst = std::max(worst, err);
+    if (err > 1e-12) ++wrong_time;
+    if (second - best < 1e-9) {  // nearly simultaneous: either may come first
+      ++ties;
+      continue;
+    }
+    int changed = 0;
+    bool right = true;
+    for (int i = 0; i < N; ++i) {
+      if (sim.particles()[i].v == before[i].v) continue;
+      ++changed;
+      right = right && (i == bi || i == bj);
+    }
+    if (!(right && changed == 2)) ++wrong_pair;
+  }
+  MESSAGE("d = " << d << ", " << N << " particles, nu = " << nu << ": " << checked
+                 << " collisions checked, worst relative time error " << worst << ", "
+                 << ties << " near-ties");
+  CHECK(checked > collisions * 9 / 10);
+  CHECK(wrong_time == 0);
+  CHECK(wrong_pair == 0);
+  CHECK(check_configuration(sim).ok(1e-9));
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (cells)", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  check_against_all_pairs<d, neighbours::Cells>(d == 1 ? 0.5 : 0.3, d == 1 ? 60 : 120, 600);
+}
+
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (lists)", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  check_against_all_pairs<d, neighbours::Shell>(d == 1 ? 0.5 : 0.3, d == 1 ? 60 : 120, 600);
 }

@@ -24,6 +24,9 @@
 #include <span>
 #include <string>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "shaken/core/error.hpp"
 #include "shaken/core/layer.hpp"
@@ -500,7 +503,8 @@ class EventDriven {
       const int k = ncells++;
       // one scalar at a time: a vector copy of the callee's freshly stored shift is a
       // store-forwarding stall (~20 % of a scan)
-      for (int a = 0; a < Dim; ++a) shifts_[a][k] = shift[a];
+      // (with walls the vertical shift is always 0 and is neither stored nor applied)
+      for (int a = 0; a < (periodic_vertical ? Dim : Dim - 1); ++a) shifts_[a][k] = shift[a];
       // the record as one 16-byte block (members first, then the -1 padding), so its
       // count is S minus the number of negative entries (sign bits)
       static_assert(S == 4);
@@ -511,8 +515,14 @@ class EventDriven {
       std::memcpy(js + n, &rec, sizeof(rec));
       const V kk = V{} + k;
       std::memcpy(ks + n, &kk, sizeof(kk));
+#if defined(__SSE2__)
+      // the four sign bits in one instruction, counted in another
+      const int negative = _mm_movemask_ps(_mm_castsi128_ps(std::bit_cast<__m128i>(rec)));
+      n += static_cast<std::size_t>(S - std::popcount(static_cast<unsigned>(negative)));
+#else
       const V neg = rec >> 31;  // -1 where negative
       n += static_cast<std::size_t>(S + neg[0] + neg[1] + neg[2] + neg[3]);
+#endif
       if (first[S - 1] >= 0) [[unlikely]] {
         for (int j = cells_.next(first[S - 1]); j >= 0; j = cells_.next(j)) {
           reserve(n + 1);
@@ -531,8 +541,10 @@ class EventDriven {
   void scan_pairs(int i, CellsOf&& for_cells) {
     const std::size_t n = gather_cells(for_cells);
     const std::int32_t* ks = scratch_f_.data();
-    evaluate_pairs(i, n, scratch_j_.data(),
-                   [&](std::size_t m, int a, double dr) { return dr - shifts_[a][ks[m]]; });
+    evaluate_pairs(i, n, scratch_j_.data(), [&](std::size_t m, int a, double dr) {
+      if (a == Dim - 1 && !periodic_vertical) return dr;
+      return dr - shifts_[a][ks[m]];
+    });
   }
 
   /// neighbours::Shell: pair candidates of particle i with its list (minimum image).
@@ -589,10 +601,17 @@ class EventDriven {
       }
       c -= 1.0;
       const double disc = b * b - a2 * c;
-      const double root = c / (std::sqrt(disc > 0.0 ? disc : 0.0) - b);
-      const double tau = c <= 0.0 ? 0.0 : root;
-      const bool ok = (b < 0.0) & (disc >= 0.0) & (js[m] != i);
-      taus[m] = ok ? tau : never;
+      // pair_time()'s τ = c <= 0 ? 0 : c / (√disc - b), written so that the loop is
+      // vectorised with AVX2 too: a select after the division lets the compiler make the
+      // division conditional, which -ftrapping-math (the default) then forbids to
+      // vectorise (AVX-512's masked division is allowed). So the numerator is selected
+      // (for c <= 0 it gives 0 / (√disc - b) = +0, the denominator being >= -b > 0 where
+      // ok holds), and the result through a bit mask.
+      const double tau = (c > 0.0 ? c : 0.0) / (std::sqrt(disc > 0.0 ? disc : 0.0) - b);
+      const std::uint64_t ok =
+          std::uint64_t{0} - static_cast<std::uint64_t>((b < 0.0) & (disc >= 0.0) & (js[m] != i));
+      taus[m] = std::bit_cast<double>((std::bit_cast<std::uint64_t>(tau) & ok) |
+                                      (std::bit_cast<std::uint64_t>(never) & ~ok));
     }
     // Compact the finite ones (branch-free), then insert them in scan order with the list
     // length and the dropped bound held in registers.
@@ -928,7 +947,9 @@ class EventDriven {
   std::vector<double> scratch_;  // scan_pairs: kFields arrays of scratch_cap_ doubles
   std::vector<std::int32_t> scratch_j_, scratch_f_;
   std::size_t scratch_cap_ = 0;
-  double shifts_[Dim][CellList<Dim>::n_neighbours] = {};  // gather_cells: image shifts
+  // gather_cells: image shifts per axis and cell ordinal (with walls the vertical row is
+  // never written and stays 0, which link_gathered() relies on)
+  double shifts_[Dim][CellList<Dim>::n_neighbours] = {};
   // neighbours::Shell: skin centres, lists (ncap_ entries per particle), list lengths
   std::vector<Vec<Dim>> centre_;
   std::vector<std::int32_t> nbr_;
