@@ -5,14 +5,13 @@
 #   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine
-#                             (2026-12-17) step 1 290 s; step 2 with the continuum long runs
-#                             at 150 and 130 cycles about 2200 s (CI's whole run at 076b234
-#                             took 5395 s, of which steps 1, 3, 4 were 290 + 70 + 2864 s);
-#                             step 3 70 s; step 4 876 s since the sanitize preset dropped
-#                             ASan's use-after-scope poisoning (build 742 s, 244 tests 134 s;
-#                             it was 2864 s): about 57 minutes in all. The AVX-512 machine
-#                             took 3202 s before these changes (2026-12-16).
+#   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine, clean
+#                             clone at 1fa9301 (2026-12-17, `CI=true bash .ci/run`): 3582 s,
+#                             step 1 456 s, step 2 2242 s (its continuum long runs, 150 and
+#                             130 cycles, 1912 and 1061 s), step 3 77 s, step 4 807 s since
+#                             the sanitize preset dropped ASan's use-after-scope poisoning
+#                             (2864 s before). The AVX-512 machine took 3202 s (2026-12-16)
+#                             before these changes.
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
