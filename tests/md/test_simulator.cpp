@@ -214,22 +214,26 @@ TEST_CASE("invalid parameters raise InvalidParameter") {
 
 // The whole scan (cells or lists, periodic images, the batched pair evaluation, the
 // candidate lists, stale events) against brute force: before each pair collision of an
-// elastic periodic box, the earliest contact over every pair and every image is computed
+// elastic gas, the earliest contact over every pair and every periodic image is computed
 // from the particles' current states with the pair_time() kernel; the simulator's next
 // collision must come at that time (to round-off) and change exactly that pair's velocities.
+// Two geometries: a periodic box without gravity, and a layer in gravity between a plate at
+// rest and a ceiling (vertical axis not periodic; gravity cancels in the relative motion, so
+// pair_time() stays exact; a check is skipped when a wall collision comes first).
 namespace {
-template <int d, class Neighbours>
+template <int d, class Neighbours, class Walls = walls::Periodic>
 void check_against_all_pairs(double nu, int N, int collisions) {
-  using Sim = EventDriven<d, restitution::Elastic, queue::Calendar, walls::Periodic, Neighbours>;
+  using Sim = EventDriven<d, restitution::Elastic, queue::Calendar, Walls, Neighbours>;
+  constexpr bool periodic = Walls::periodic_vertical;
   const double L = std::pow(N * DimTraits<d>::particle_volume() / nu, 1.0 / d);
   typename Sim::params_type p;
-  p.layer = box_layer<d>(L, L, N);
-  p.gravity = 0.0;
+  p.layer = box_layer<d>(L, periodic ? L : 4.0 * L, N);
+  if (periodic) p.gravity = 0.0;
   p.seed = 11;
   Sim sim(p);
   sim.run_collisions(static_cast<std::uint64_t>(5 * N));  // melt the lattice
   constexpr int images = d == 1 ? 3 : (d == 2 ? 9 : 27);
-  int checked = 0, wrong_time = 0, wrong_pair = 0, ties = 0;
+  int checked = 0, walls_first = 0, wrong_time = 0, wrong_pair = 0, ties = 0;
   double worst = 0.0;
   for (int c = 0; c < collisions; ++c) {
     const auto before = sim.particles_now();
@@ -242,6 +246,7 @@ void check_against_all_pairs(double nu, int N, int collisions) {
         for (int img = 0; img < images; ++img) {
           Vec<d> dr = before[i].r - before[j].r;
           for (int a = 0, k = img; a < d; ++a, k /= 3) dr[a] += L * (k % 3 - 1);
+          if (!periodic && img / (images / 3) != 1) continue;  // no vertical images
           const double tau = pair_time<d>(dr, dv, 1.0);
           if (tau < best) {
             second = best;
@@ -255,8 +260,14 @@ void check_against_all_pairs(double nu, int N, int collisions) {
       }
     REQUIRE(best < never);
     const auto pairs = sim.counters().pair;
+    const auto wall = sim.counters().plate + sim.counters().ceiling;
     const auto idle = sim.counters().not_approaching;
-    while (sim.counters().pair == pairs) REQUIRE(sim.step());
+    while (sim.counters().pair == pairs && sim.counters().plate + sim.counters().ceiling == wall)
+      REQUIRE(sim.step());
+    if (sim.counters().pair == pairs) {  // a wall collision changed a trajectory first
+      ++walls_first;
+      continue;
+    }
     if (sim.counters().not_approaching != idle) continue;
     ++checked;
     const double err = std::abs(sim.time() - (t0 + best)) / std::max(1.0, t0 + best);
@@ -266,19 +277,27 @@ void check_against_all_pairs(double nu, int N, int collisions) {
       ++ties;
       continue;
     }
+    // velocities compared at the collision time (in gravity every v_z changes in flight)
+    const auto after = sim.particles_now();
+    const double drop = p.gravity * (sim.time() - t0);
     int changed = 0;
     bool right = true;
     for (int i = 0; i < N; ++i) {
-      if (sim.particles()[i].v == before[i].v) continue;
+      Vec<d> v = before[i].v;
+      v[d - 1] -= drop;
+      if ((after[i].v - v).template lpNorm<Eigen::Infinity>() <= 1e-9) continue;
       ++changed;
       right = right && (i == bi || i == bj);
     }
     if (!(right && changed == 2)) ++wrong_pair;
   }
   MESSAGE("d = " << d << ", " << N << " particles, nu = " << nu << ": " << checked
-                 << " collisions checked, worst relative time error " << worst << ", "
-                 << ties << " near-ties");
-  CHECK(checked > collisions * 9 / 10);
+                 << " collisions checked (" << walls_first << " times a wall collision came"
+                 << " first), worst relative time error " << worst << ", " << ties
+                 << " near-ties");
+  CHECK(checked + walls_first == collisions);
+  // (in the layer a wall collision may come first: about one in ten)
+  CHECK(checked > collisions * (periodic ? 9 : 5) / 10);
   CHECK(wrong_time == 0);
   CHECK(wrong_pair == 0);
   CHECK(check_configuration(sim).ok(1e-9));
@@ -295,4 +314,13 @@ TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs 
                    SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;
   check_against_all_pairs<d, neighbours::Shell>(d == 1 ? 0.5 : 0.3, d == 1 ? 60 : 120, 600);
+}
+
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling)", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  const double nu = d == 1 ? 0.5 : 0.3;
+  const int N = d == 1 ? 60 : 120;
+  check_against_all_pairs<d, neighbours::Cells, walls::PlateCeiling>(nu, N, 600);
+  check_against_all_pairs<d, neighbours::Shell, walls::PlateCeiling>(nu, N, 600);
 }
