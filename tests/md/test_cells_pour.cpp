@@ -33,6 +33,46 @@ TEST_CASE("cell list: widths >= sigma, wrap shifts, neighbours cover every conta
   CHECK_THROWS_AS((CellList<2>({2.5, 10.0}, {true, false}, 1)), InvalidParameter);
 }
 
+TEST_CASE_TEMPLATE("cell list: wraps_around(c) iff a shift of c's neighbourhood is non-zero", D,
+                   std::integral_constant<int, 1>, std::integral_constant<int, 2>,
+                   std::integral_constant<int, 3>) {
+  constexpr int Dim = D::value;
+  // every cell of a small box, the last axis periodic or walled
+  for (const bool periodic_last : {true, false}) {
+    std::array<double, Dim> len{};
+    std::array<bool, Dim> per{};
+    for (int a = 0; a < Dim; ++a) {
+      len[a] = 4.5 + a;  // 4, 5, 6 cells
+      per[a] = a < Dim - 1 || periodic_last;
+    }
+    const CellList<Dim> c(len, per, 0);
+    int n_wrap = 0, n_cells = 0;
+    std::array<int, Dim> x{};
+    for (;;) {
+      bool shifted = false;
+      c.for_neighbour_cells(x, [&](int, const Vec<Dim>& s) { shifted |= s.cwiseAbs().sum() > 0.0; });
+      for (int axis = 0; axis < Dim; ++axis)
+        for (const int dir : {-1, 1})
+          c.for_slab_cells(x, axis, dir, [&](int, const Vec<Dim>& s) {
+            CHECK((s.cwiseAbs().sum() == 0.0 || c.wraps_around(x)));
+          });
+      CHECK(c.wraps_around(x) == shifted);
+      n_wrap += shifted;
+      ++n_cells;
+      int a = 0;
+      while (a < Dim && ++x[a] == c.cells(a)) x[a++] = 0;
+      if (a == Dim) break;
+    }
+    int interior = 1, all = 1;
+    for (int a = 0; a < Dim; ++a) {
+      all *= c.cells(a);
+      interior *= per[a] ? c.cells(a) - 2 : c.cells(a);
+    }
+    CHECK(n_cells == all);
+    CHECK(n_wrap == all - interior);
+  }
+}
+
 TEST_CASE_TEMPLATE("pour: N from H, no overlap, zero momentum, exact T0, seeded", D,
                    SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;

@@ -1,5 +1,7 @@
 // Ceiling, cell-crossing and plate prediction (physics.md §2.5) against brute force.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 #include <shaken/core/plate.hpp>
@@ -62,6 +64,48 @@ TEST_CASE("cell exit time never misses the first boundary crossing (1e5 cases)")
     }
   }
   CHECK(bad == 0);
+}
+
+TEST_CASE("line exit time (g = 0) is cell_exit_time bit for bit, without branches (1e5 cases)") {
+  // The branch-free kernel of the horizontal axes against the general one with g = 0 (itself
+  // checked against brute force above): the same τ to the last bit and the same side, for
+  // random positions inside, on and one ulp outside the cell, and v = ±0; for |v| ~ 1e-300
+  // against distance / speed.
+  std::mt19937_64 gen(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int bad = 0, finite = 0;
+  for (int c = 0; c < 100000; ++c) {
+    const double lo = std::floor(40.0 * u(gen)) * 1.0000001, w = 1.0000001, hi = lo + w;
+    double x = lo + w * u(gen);
+    if (c % 9 == 0) x = (c % 2) ? hi : lo;
+    if (c % 11 == 0) x = std::nextafter((c % 2) ? hi : lo, (c % 4 < 2) ? -never : never);
+    double v = 4.0 * (u(gen) - 0.5);
+    if (c % 13 == 0) v = (c % 2) ? 0.0 : -0.0;
+    if (c % 17 == 0) v *= 1e-300;
+    bool up_line = false, up_cell = false;
+    const double a = line_exit_time(x, v, lo, hi, up_line);
+    const double b = cell_exit_time(x, v, 0.0, lo, hi, up_cell);
+    if (c % 17 == 0) {
+      // |v| ~ 1e-300: v² underflows, so rise_time's 2d / (v + √(v²)) is 2d / v there (twice
+      // the time); line_exit_time stays the exact distance / speed
+      const double d = v > 0.0 ? hi - x : x - lo;
+      const double exact = v == 0.0 ? never : (d > 0.0 ? d : 0.0) / std::abs(v);
+      if (std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(exact)) ++bad;
+      if (v != 0.0 && up_line != (v > 0.0)) ++bad;
+      continue;
+    }
+    if (std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b)) ++bad;
+    if (b < never) {
+      ++finite;
+      if (up_line != up_cell) ++bad;
+    }
+  }
+  CHECK(bad == 0);
+  CHECK(finite > 85000);
+  CHECK(select_bits(true, 1.5, -2.0) == 1.5);
+  CHECK(select_bits(false, 1.5, -2.0) == -2.0);
+  CHECK(std::signbit(select_bits(true, -0.0, 0.0)));
+  CHECK(select_bits(false, 0.0, never) == never);
 }
 
 namespace {

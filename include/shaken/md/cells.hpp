@@ -124,6 +124,14 @@ class CellList {
     return shift;
   }
 
+  /// Whether any of the 3^Dim cells around c is a periodic image (c on a periodic face);
+  /// otherwise every shift for_neighbour_cells / for_slab_cells passes is 0.
+  bool wraps_around(const std::array<int, Dim>& c) const noexcept {
+    bool w = false;
+    for (int a = 0; a < Dim; ++a) w |= periodic_[a] & ((c[a] == 0) | (c[a] == n_[a] - 1));
+    return w;
+  }
+
   /// First particle of cell `flat` (-1 if empty) and the next one after j in its cell.
   int head(int flat) const noexcept { return first_[flat][0]; }
   int next(int j) const noexcept { return next_[j]; }

@@ -5,7 +5,9 @@
 // that already overlaps by round-off gets τ = 0 (stable event detection).
 // docs/md.md derives the plate bound and the cell-crossing quadratic.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "shaken/core/plate.hpp"
@@ -14,6 +16,13 @@
 namespace shaken::md {
 
 inline constexpr double never = std::numeric_limits<double>::infinity();
+
+/// c ? a : b through an integer bit mask (compiled without a branch).
+inline double select_bits(bool c, double a, double b) noexcept {
+  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
+}
 
 /// Pair contact: smallest τ ≥ 0 with |dr + dv τ| = sigma, given relative position dr and
 /// relative velocity dv at the same instant (gravity cancels). Only approaching pairs
@@ -75,6 +84,20 @@ inline double cell_exit_time(double x, double v, double g, double lo, double hi,
   }
   up = false;
   return fall_time(x, v, g, lo);
+}
+
+/// cell_exit_time for g = 0 (horizontal axes; bulk boxes): one division, no square root.
+/// The same value bit for bit whenever v² does not underflow (|v| > 1e-154): there
+/// rise_time's 2d / (v + √(v²)) is 2d / (2v) (√(v²) = |v| exactly in binary floating point,
+/// and the factors 2 are exact), i.e. d / v; for smaller |v| this one is the exact d / |v|.
+/// Without branches: the sign of v is a coin toss, so a branch on it mispredicts every other
+/// time (and g++ turns a plain `?:` on it into one).
+inline double line_exit_time(double x, double v, double lo, double hi, bool& up) {
+  up = v > 0.0;
+  const double d = select_bits(up, hi - x, x - lo);  // distance to the wall ahead
+  const double s = std::abs(v);                      // speed towards it (> 0 unless v = 0)
+  const double tau = (d > 0.0 ? d : 0.0) / s;        // d <= 0: already there, 0 / s = +0
+  return select_bits(s > 0.0, tau, never);
 }
 
 /// Skin of a neighbour list (the simulator's neighbours::Shell): a particle at offset d

@@ -475,12 +475,13 @@ class EventDriven {
   }
 
   // Pass 1: indices and image shifts of the members of the cells that `for_cells` visits,
-  // into scratch_j_ (member), scratch_f_ (cell ordinal) and shifts_ (per axis and ordinal).
+  // into scratch_j_ (member), scratch_f_ (cell ordinal) and shifts_ (per axis and ordinal;
+  // the last two only with Shifts).
   // The first CellList::slots members of every cell are read from its slot record without
   // branches (a cell rarely holds more), so the end of a short list is neither a
   // mispredicted jump nor a chain of dependent loads; entries past a list's end are written
   // but not counted. Returns the number gathered.
-  template <class CellsOf>
+  template <bool Shifts = true, class CellsOf>
   std::size_t gather_cells(CellsOf&& for_cells) {
     std::size_t n = 0, cap = scratch_cap_;
     std::int32_t* js = scratch_j_.data();
@@ -504,7 +505,8 @@ class EventDriven {
       // one scalar at a time: a vector copy of the callee's freshly stored shift is a
       // store-forwarding stall (~20 % of a scan)
       // (with walls the vertical shift is always 0 and is neither stored nor applied)
-      for (int a = 0; a < (periodic_vertical ? Dim : Dim - 1); ++a) shifts_[a][k] = shift[a];
+      if constexpr (Shifts)
+        for (int a = 0; a < (periodic_vertical ? Dim : Dim - 1); ++a) shifts_[a][k] = shift[a];
       // the record as one 16-byte block (members first, then the -1 padding), so its
       // count is S minus the number of negative entries (sign bits)
       static_assert(S == 4);
@@ -513,8 +515,10 @@ class EventDriven {
       V rec;
       std::memcpy(&rec, first.data(), sizeof(rec));
       std::memcpy(js + n, &rec, sizeof(rec));
-      const V kk = V{} + k;
-      std::memcpy(ks + n, &kk, sizeof(kk));
+      if constexpr (Shifts) {
+        const V kk = V{} + k;
+        std::memcpy(ks + n, &kk, sizeof(kk));
+      }
 #if defined(__SSE2__)
       // the four sign bits in one instruction, counted in another
       const int negative = _mm_movemask_ps(_mm_castsi128_ps(std::bit_cast<__m128i>(rec)));
@@ -527,7 +531,7 @@ class EventDriven {
         for (int j = cells_.next(first[S - 1]); j >= 0; j = cells_.next(j)) {
           reserve(n + 1);
           js[n] = j;
-          ks[n] = k;
+          if constexpr (Shifts) ks[n] = k;
           ++n;
         }
         reserve(n + all_blocks);
@@ -537,8 +541,15 @@ class EventDriven {
   }
 
   /// Pair candidates of particle i with the members of the cells `for_cells` visits.
+  /// Away from the periodic faces (no neighbouring cell wraps) every image shift is 0, so
+  /// neither the gather nor the pair loop handles shifts there (x − 0 = x: same values).
   template <class CellsOf>
   void scan_pairs(int i, CellsOf&& for_cells) {
+    if (!cells_.wraps_around(cells_.coord(i))) {
+      const std::size_t n = gather_cells<false>(for_cells);
+      evaluate_pairs(i, n, scratch_j_.data(), [](std::size_t, int, double dr) { return dr; });
+      return;
+    }
     const std::size_t n = gather_cells(for_cells);
     const std::int32_t* ks = scratch_f_.data();
     evaluate_pairs(i, n, scratch_j_.data(), [&](std::size_t m, int a, double dr) {
@@ -760,22 +771,34 @@ class EventDriven {
     std::int32_t partner = -1;
     const auto& cc = cells_.coord(i);
     if constexpr (shell) best = skin_exit_time<Dim>(p.r - centre_[i], p.v, g_, p_.skin);
-    else for (int a = 0; a < Dim; ++a) {
+    else {
+      // cell exits, axis by axis (the first strictly earliest wins); horizontal axes are
+      // straight lines, taken without branches
+      for (int a = 0; a < Dim - 1; ++a) {
+        const double lo = cc[a] * cells_.width(a);
+        bool up = false;
+        const double tau = line_exit_time(p.r[a], p.v[a], lo, lo + cells_.width(a), up);
+        const bool take = tau < best;
+        best = select_bits(take, tau, best);
+        partner = take ? 2 * a + (up ? 1 : 0) : partner;
+      }
+      constexpr int a = Dim - 1;
       const double lo = cc[a] * cells_.width(a);
       const double hi = lo + cells_.width(a);
       bool up = false;
-      const double ga = (a == Dim - 1) ? g_ : 0.0;
-      const double tau = cell_exit_time(p.r[a], p.v[a], ga, lo, hi, up);
-      if (a == Dim - 1 && !periodic_vertical) {
-        if (up && cc[a] == cells_.cells(a) - 1) continue;
-        if (!up && cc[a] == 0) continue;
-      }
-      if (tau < best) {
+      const double tau = g_ == 0.0 ? line_exit_time(p.r[a], p.v[a], lo, hi, up)
+                                   : cell_exit_time(p.r[a], p.v[a], g_, lo, hi, up);
+      // with walls, no exit through the top of the top row or the bottom of the bottom row
+      const bool wall = !periodic_vertical && (up ? cc[a] == cells_.cells(a) - 1 : cc[a] == 0);
+      if (!wall && tau < best) {
         best = tau;
         partner = 2 * a + (up ? 1 : 0);
       }
     }
-    if constexpr (!periodic_vertical) {
+    // The ceiling contact (at height − radius, inside the top cell: cells are wider than
+    // σ) can come first only from the top cell; from any lower cell the exit through the
+    // cell's top comes first.
+    if (!periodic_vertical && (shell || cc[Dim - 1] == cells_.cells(Dim - 1) - 1)) {
       const double tau = ceiling_time(p.r[Dim - 1], p.v[Dim - 1], g_, p_.layer.height, radius);
       if (tau < best) {
         best = tau;
