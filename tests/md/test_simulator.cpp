@@ -244,9 +244,9 @@ void check_against_all_pairs(double nu, int N, int collisions) {
       for (int j = i + 1; j < N; ++j) {
         const Vec<d> dv = before[i].v - before[j].v;
         for (int img = 0; img < images; ++img) {
+          if (!periodic && img / (images / 3) != 1) continue;  // no vertical images
           Vec<d> dr = before[i].r - before[j].r;
           for (int a = 0, k = img; a < d; ++a, k /= 3) dr[a] += L * (k % 3 - 1);
-          if (!periodic && img / (images / 3) != 1) continue;  // no vertical images
           const double tau = pair_time<d>(dr, dv, 1.0);
           if (tau < best) {
             second = best;
@@ -304,16 +304,15 @@ void check_against_all_pairs(double nu, int N, int collisions) {
 }
 }  // namespace
 
-TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (cells)", D,
-                   SHAKEN_ALL_DIMS) {
+// (The boxes are 120, 17 and 5 cells wide in 1-, 2- and 3-D: scans run both with image
+// shifts, next to a periodic face, and without, in the interior.)
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box)",
+                   D, SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;
-  check_against_all_pairs<d, neighbours::Cells>(d == 1 ? 0.5 : 0.3, d == 1 ? 60 : 120, 600);
-}
-
-TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (lists)", D,
-                   SHAKEN_ALL_DIMS) {
-  constexpr int d = D::value;
-  check_against_all_pairs<d, neighbours::Shell>(d == 1 ? 0.5 : 0.3, d == 1 ? 60 : 120, 600);
+  const double nu = d == 1 ? 0.5 : 0.3;
+  const int N = d == 1 ? 60 : 120;
+  check_against_all_pairs<d, neighbours::Cells>(nu, N, 600);
+  check_against_all_pairs<d, neighbours::Shell>(nu, N, 600);
 }
 
 TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling)", D,

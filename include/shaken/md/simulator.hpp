@@ -190,6 +190,9 @@ class EventDriven {
   static constexpr bool periodic_vertical = Walls::periodic_vertical;
   static constexpr bool shell = Neighbours::shell;
   static constexpr double radius = 0.5;
+  /// The axes that wrap (0 … periodic_axes − 1): the horizontal ones, and the vertical one
+  /// in a fully periodic box. Only these get image shifts or a minimum image.
+  static constexpr int periodic_axes = periodic_vertical ? Dim : Dim - 1;
 
   explicit EventDriven(const params_type& p) : EventDriven(p, initial_state(p)) {}
 
@@ -288,12 +291,7 @@ class EventDriven {
   void synchronize() {
     for (auto& p : ps_) {
       advance(p, now_, g_);
-      for (int a = 0; a < Dim; ++a) {
-        if (a == Dim - 1 && !periodic_vertical) break;
-        const double L = cells_.length(a);
-        if (p.r[a] < 0.0) p.r[a] += L;
-        if (p.r[a] >= L) p.r[a] -= L;
-      }
+      wrap_into_box(p);
     }
     cells_.clear();
     for (int i = 0; i < static_cast<int>(ps_.size()); ++i) cells_.insert_at(i, ps_[i].r);
@@ -416,6 +414,15 @@ class EventDriven {
         static_cast<std::uint32_t>(e.j));
     mix(static_cast<std::uint64_t>(e.kind));
   }
+  /// Periodic coordinates of p into [0, L): with cells a coordinate is wrapped when the
+  /// particle crosses the box face, with neighbour lists only here (rebuilds, synchronize).
+  void wrap_into_box(ParticleState<Dim>& p) const noexcept {
+    for (int a = 0; a < periodic_axes; ++a) {
+      const double L = cells_.length(a);
+      if (p.r[a] < 0.0) p.r[a] += L;
+      if (p.r[a] >= L) p.r[a] -= L;  // (two tests: -tiny + L may round to L)
+    }
+  }
   void note_collision_time(double t) noexcept {
     if (t == last_collision_t_) ++counters_.same_time;
     last_collision_t_ = t;
@@ -506,7 +513,7 @@ class EventDriven {
       // store-forwarding stall (~20 % of a scan)
       // (with walls the vertical shift is always 0 and is neither stored nor applied)
       if constexpr (Shifts)
-        for (int a = 0; a < (periodic_vertical ? Dim : Dim - 1); ++a) shifts_[a][k] = shift[a];
+        for (int a = 0; a < periodic_axes; ++a) shifts_[a][k] = shift[a];
       // the record as one 16-byte block (members first, then the -1 padding), so its
       // count is S minus the number of negative entries (sign bits)
       static_assert(S == 4);
@@ -553,8 +560,7 @@ class EventDriven {
     const std::size_t n = gather_cells(for_cells);
     const std::int32_t* ks = scratch_f_.data();
     evaluate_pairs(i, n, scratch_j_.data(), [&](std::size_t m, int a, double dr) {
-      if (a == Dim - 1 && !periodic_vertical) return dr;
-      return dr - shifts_[a][ks[m]];
+      return a < periodic_axes ? dr - shifts_[a][ks[m]] : dr;
     });
   }
 
@@ -564,7 +570,7 @@ class EventDriven {
     if (n > scratch_cap_) grow_scratch(n);
     evaluate_pairs(i, n, nbr_.data() + static_cast<std::size_t>(i) * ncap_,
                    [&](std::size_t, int a, double dr) {
-                     if (a == Dim - 1 && !periodic_vertical) return dr;
+                     if (a >= periodic_axes) return dr;
                      return dr - cells_.length(a) * std::nearbyint(dr * cells_.inv_length(a));
                    });
   }
@@ -702,12 +708,7 @@ class EventDriven {
   /// Moves i's skin centre to its position (wrapped into the box) and rebuilds its list.
   void rebuild_list(int i) {
     ParticleState<Dim>& p = ps_[i];
-    for (int a = 0; a < Dim; ++a) {
-      if (a == Dim - 1 && !periodic_vertical) break;
-      const double L = cells_.length(a);
-      if (p.r[a] < 0.0) p.r[a] += L;
-      if (p.r[a] >= L) p.r[a] -= L;  // (as synchronize(): -tiny + L may round to L)
-    }
+    wrap_into_box(p);
     std::int32_t* li = list_of(i);
     for (int k = 0; k < nn_[i]; ++k) {  // i leaves its old neighbours' lists
       const int j = li[k];
@@ -846,8 +847,7 @@ class EventDriven {
         advance(a, now_, g_);
         advance(b, now_, g_);
         Vec<Dim> dr = a.r - b.r;
-        for (int ax = 0; ax < Dim; ++ax) {
-          if (ax == Dim - 1 && !periodic_vertical) break;
+        for (int ax = 0; ax < periodic_axes; ++ax) {
           const double L = cells_.length(ax);
           dr[ax] -= L * std::nearbyint(dr[ax] / L);
         }
