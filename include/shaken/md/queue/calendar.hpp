@@ -202,14 +202,14 @@ class Calendar {
     std::int32_t m = slot_[cur_ & mask_].head, mprev = -1;
     double mt = pool_[m].t;
     std::uint64_t ms = pool_[m].seq;
+    // with selects: which node of a bucket is earliest is a coin toss for the predictor
     for (std::int32_t nd = pool_[m].next, before = m; nd >= 0; before = nd, nd = pool_[nd].next) {
       const Node& x = pool_[nd];
-      if (x.t < mt || (x.t == mt && x.seq < ms)) {
-        m = nd;
-        mprev = before;
-        mt = x.t;
-        ms = x.seq;
-      }
+      const bool less = (x.t < mt) | ((x.t == mt) & (x.seq < ms));
+      m = less ? nd : m;
+      mprev = less ? before : mprev;
+      mt = less ? x.t : mt;
+      ms = less ? x.seq : ms;
     }
     min_node_ = m;
     min_prev_ = mprev;
