@@ -34,15 +34,14 @@ TEST_CASE("cell list: widths >= sigma, wrap shifts, neighbours cover every conta
 }
 
 TEST_CASE_TEMPLATE("cell list: wraps_around(c) iff a shift of c's neighbourhood is non-zero", D,
-                   std::integral_constant<int, 1>, std::integral_constant<int, 2>,
-                   std::integral_constant<int, 3>) {
+                   SHAKEN_ALL_DIMS) {
   constexpr int Dim = D::value;
   // every cell of a small box, the last axis periodic or walled
   for (const bool periodic_last : {true, false}) {
     std::array<double, Dim> len{};
     std::array<bool, Dim> per{};
     for (int a = 0; a < Dim; ++a) {
-      len[a] = 4.5 + a;  // 4, 5, 6 cells
+      len[a] = 3.5 + a;  // 3 (the fewest a periodic axis may have), 4, 5 cells
       per[a] = a < Dim - 1 || periodic_last;
     }
     const CellList<Dim> c(len, per, 0);

@@ -55,6 +55,50 @@ TEST_CASE_TEMPLATE("bouncing ball on a static plate: apex sequence e^2 and event
   CHECK(sim.counters().stale == 0);
 }
 
+// The simulator asks for the ceiling time only in the top row of cells (with cells; with
+// lists always): a particle launched from the bottom row, crossing every row and the
+// periodic faces on its way, must still meet the ceiling at the analytic times.
+namespace {
+template <int d, class Neighbours>
+void check_ceiling_hits() {
+  using Sim = EventDriven<d, restitution::Elastic, queue::Calendar, walls::PlateCeiling, Neighbours>;
+  typename Sim::params_type p;
+  p.layer = box_layer<d>(5.0, 12.0, 1);  // 11 rows of cells; plate at rest
+  State<d> s;
+  s.particles.resize(1);
+  s.particles[0].r = Vec<d>::Constant(2.3);
+  s.particles[0].v = Vec<d>::Constant(0.37);
+  s.particles[0].r[d - 1] = 1.0;
+  s.particles[0].v[d - 1] = 6.0;
+  Sim sim(p, s);
+  // centre from 1 to 11.5 (g = 1): first contact at 6 − √(36 − 21); between the ceiling
+  // (speed √15) and the plate (speed √37) the flight takes √37 − √15 each way
+  const double t1 = 6.0 - std::sqrt(15.0), period = 2.0 * (std::sqrt(37.0) - std::sqrt(15.0));
+  for (int k = 0; k < 5; ++k) {
+    const auto before = sim.counters().ceiling;
+    for (int n = 0; sim.counters().ceiling == before; ++n) {
+      REQUIRE(n < 1000);  // (a missed ceiling would bounce between plate and plate forever)
+      REQUIRE(sim.step());
+    }
+    CHECK(sim.time() == doctest::Approx(t1 + k * period).epsilon(1e-12));
+    const auto q = sim.particles_now()[0];
+    CHECK(q.r[d - 1] == doctest::Approx(11.5).epsilon(1e-12));
+    CHECK(q.v[d - 1] == doctest::Approx(-std::sqrt(15.0)).epsilon(1e-10));
+  }
+  CHECK(sim.counters().ceiling == 5);
+  CHECK(sim.counters().plate == 4);
+  // with cells: every row boundary crossed on every flight (10 up, then 4 × (10 down, 10 up))
+  if constexpr (!Sim::shell) CHECK(sim.counters().cell >= 10 + 4 * 20);
+  CHECK(check_configuration(sim).ok(1e-9));
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("ceiling contacts at the analytic times from a launch in the bottom row", D,
+                   SHAKEN_ALL_DIMS) {
+  check_ceiling_hits<D::value, neighbours::Cells>();
+  check_ceiling_hits<D::value, neighbours::Shell>();
+}
+
 TEST_CASE("single elastic particle on an oscillating plate: impact rule, never below the plate") {
   using Sim = EventDriven<3, restitution::Elastic>;
   Sim::params_type p;
@@ -304,8 +348,9 @@ void check_against_all_pairs(double nu, int N, int collisions) {
 }
 }  // namespace
 
-// (The boxes are 120, 17 and 5 cells wide in 1-, 2- and 3-D: scans run both with image
-// shifts, next to a periodic face, and without, in the interior.)
+// (With cells the boxes are 119, 17 and 5 cells wide in 1-, 2- and 3-D, so scans run both
+// with image shifts, next to a periodic face, and without, in the interior; the lists use
+// the minimum image.)
 TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box)",
                    D, SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;

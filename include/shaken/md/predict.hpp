@@ -87,16 +87,17 @@ inline double cell_exit_time(double x, double v, double g, double lo, double hi,
 }
 
 /// cell_exit_time for g = 0 (horizontal axes; bulk boxes): one division, no square root.
-/// The same value bit for bit whenever v² does not underflow (|v| > 1e-154): there
+/// The same value bit for bit whenever v² is a normal number (2⁻⁵¹¹ ≤ |v| < 2⁵¹²): there
 /// rise_time's 2d / (v + √(v²)) is 2d / (2v) (√(v²) = |v| exactly in binary floating point,
-/// and the factors 2 are exact), i.e. d / v; for smaller |v| this one is the exact d / |v|.
+/// and the factors 2 are exact), i.e. d / v; outside that range this one is the exact d / |v|.
+/// A NaN distance gives a NaN time (never the earliest), as in cell_exit_time.
 /// Without branches: the sign of v is a coin toss, so a branch on it mispredicts every other
 /// time (and g++ turns a plain `?:` on it into one).
 inline double line_exit_time(double x, double v, double lo, double hi, bool& up) {
   up = v > 0.0;
   const double d = select_bits(up, hi - x, x - lo);  // distance to the wall ahead
   const double s = std::abs(v);                      // speed towards it (> 0 unless v = 0)
-  const double tau = (d > 0.0 ? d : 0.0) / s;        // d <= 0: already there, 0 / s = +0
+  const double tau = (d < 0.0 ? 0.0 : d) / s;        // d < 0: past it already, 0 / s = +0
   return select_bits(s > 0.0, tau, never);
 }
 
