@@ -6,12 +6,13 @@
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
 #   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine, clean
-#                             clone at 1fa9301 (2026-12-17, `CI=true bash .ci/run`): 3582 s,
-#                             step 1 456 s, step 2 2242 s (its continuum long runs, 150 and
-#                             130 cycles, 1912 and 1061 s), step 3 77 s, step 4 807 s since
-#                             the sanitize preset dropped ASan's use-after-scope poisoning
-#                             (2864 s before). The AVX-512 machine took 3202 s (2026-12-16)
-#                             before these changes.
+#                             clone at c514630 (2026-12-17, `CI=true bash .ci/run`): 3388 s,
+#                             step 1 364 s, step 2 2017 s, step 3 77 s, step 4 930 s (at
+#                             1fa9301: 3582 s, step 2 2242 s with its continuum long runs,
+#                             150 and 130 cycles, 1912 and 1061 s; step 4 807 s since the
+#                             sanitize preset dropped ASan's use-after-scope poisoning, 2864 s
+#                             before). The AVX-512 machine took 3202 s (2026-12-16) before
+#                             these changes.
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
