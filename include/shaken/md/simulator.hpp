@@ -796,9 +796,9 @@ class EventDriven {
         partner = 2 * a + (up ? 1 : 0);
       }
     }
-    // The ceiling contact (at height − radius, inside the top cell: cells are wider than
-    // σ) can come first only from the top cell; from any lower cell the exit through the
-    // cell's top comes first.
+    // With cells, the ceiling contact (at height − radius, inside the top row: cells are
+    // wider than σ) can come first only from the top row; from any lower row the exit
+    // through the cell's top comes first. (With lists it is always evaluated.)
     if (!periodic_vertical && (shell || cc[Dim - 1] == cells_.cells(Dim - 1) - 1)) {
       const double tau = ceiling_time(p.r[Dim - 1], p.v[Dim - 1], g_, p_.layer.height, radius);
       if (tau < best) {
