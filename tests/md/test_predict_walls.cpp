@@ -1,5 +1,6 @@
 // Ceiling, cell-crossing and plate prediction (physics.md §2.5) against brute force.
 #include <bit>
+#include <cfenv>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -66,14 +67,28 @@ TEST_CASE("cell exit time never misses the first boundary crossing (1e5 cases)")
   CHECK(bad == 0);
 }
 
+TEST_CASE("line exit time raises no floating-point exception at rest (v = +0 and -0)") {
+  // (volatile: computed at run time, not folded by the compiler)
+  volatile double vp = 0.0, vm = -0.0, x = 0.25;
+  bool up = true;
+  std::feclearexcept(FE_ALL_EXCEPT);
+  const double a = line_exit_time(x, vp, 0.0, 1.0, up);
+  const double b = line_exit_time(x, vm, 0.0, 1.0, up);
+  const double c = line_exit_time(0.0, vp, 0.0, 1.0, up);  // on the boundary: 0 / 0 before
+  CHECK(std::fetestexcept(FE_DIVBYZERO | FE_INVALID) == 0);
+  CHECK(a == never);
+  CHECK(b == never);
+  CHECK(c == never);
+}
+
 TEST_CASE("line exit time (g = 0) is cell_exit_time bit for bit, without branches (1e5 cases)") {
   // The branch-free kernel of the horizontal axes against the general one with g = 0 (itself
   // checked against brute force above): the same τ to the last bit and the same side, for
   // random positions inside, on and one ulp outside the cell, and v = ±0; for |v| ~ 1e-300
-  // against distance / speed.
+  // and for 1e-154 <= |v| < 2^-511 (v² subnormal) against distance / speed.
   std::mt19937_64 gen(12);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  int bad = 0, finite = 0;
+  int bad = 0, finite = 0, compared = 0, at_rest = 0;
   for (int c = 0; c < 100000; ++c) {
     const double lo = std::floor(40.0 * u(gen)) * 1.0000001, w = 1.0000001, hi = lo + w;
     double x = lo + w * u(gen);
@@ -81,13 +96,16 @@ TEST_CASE("line exit time (g = 0) is cell_exit_time bit for bit, without branche
     if (c % 11 == 0) x = std::nextafter((c % 2) ? hi : lo, (c % 4 < 2) ? -never : never);
     double v = 4.0 * (u(gen) - 0.5);
     if (c % 13 == 0) v = (c % 2) ? 0.0 : -0.0;
+    const bool tiny = c % 17 == 0 || c % 19 == 0;
     if (c % 17 == 0) v *= 1e-300;
+    else if (c % 19 == 0) v = std::copysign(1e-154 + 0.49e-154 * u(gen), v);
     bool up_line = false, up_cell = false;
     const double a = line_exit_time(x, v, lo, hi, up_line);
     const double b = cell_exit_time(x, v, 0.0, lo, hi, up_cell);
-    if (c % 17 == 0) {
+    if (tiny) {
       // |v| ~ 1e-300: v² underflows, so rise_time's 2d / (v + √(v²)) is 2d / v there (twice
-      // the time); line_exit_time stays the exact distance / speed
+      // the time); just below 2^-511, v² is subnormal and √(v²) no longer |v| exactly;
+      // line_exit_time stays the exact distance / speed
       const double d = v > 0.0 ? hi - x : x - lo;
       const double exact = v == 0.0 ? never : (d > 0.0 ? d : 0.0) / std::abs(v);
       if (std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(exact)) ++bad;
@@ -95,13 +113,16 @@ TEST_CASE("line exit time (g = 0) is cell_exit_time bit for bit, without branche
       continue;
     }
     if (std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b)) ++bad;
+    ++compared;
+    if (v == 0.0) ++at_rest;
     if (b < never) {
       ++finite;
       if (up_line != up_cell) ++bad;
     }
   }
   CHECK(bad == 0);
-  CHECK(finite > 85000);
+  CHECK(compared > 80000);
+  CHECK(finite == compared - at_rest);  // every moving particle leaves the cell
   CHECK(select_bits(true, 1.5, -2.0) == 1.5);
   CHECK(select_bits(false, 1.5, -2.0) == -2.0);
   CHECK(std::signbit(select_bits(true, -0.0, 0.0)));

@@ -321,21 +321,24 @@ void check_against_all_pairs(double nu, int N, int collisions) {
       ++ties;
       continue;
     }
-    // velocities compared at the collision time (in gravity every v_z changes in flight)
+    // velocities compared at the collision time (in gravity every v_z changes in flight, so
+    // an untouched particle's v_z agrees to round-off; without gravity exactly)
     const auto after = sim.particles_now();
     const double drop = p.gravity * (sim.time() - t0);
+    const double unchanged = periodic ? 0.0 : 1e-9;
     int changed = 0;
     bool right = true;
     for (int i = 0; i < N; ++i) {
       Vec<d> v = before[i].v;
       v[d - 1] -= drop;
-      if ((after[i].v - v).template lpNorm<Eigen::Infinity>() <= 1e-9) continue;
+      if ((after[i].v - v).template lpNorm<Eigen::Infinity>() <= unchanged) continue;
       ++changed;
       right = right && (i == bi || i == bj);
     }
     if (!(right && changed == 2)) ++wrong_pair;
   }
-  MESSAGE("d = " << d << ", " << N << " particles, nu = " << nu << ": " << checked
+  MESSAGE("d = " << d << ", " << (Neighbours::shell ? "lists" : "cells") << ", " << N
+                 << " particles, nu = " << nu << ": " << checked
                  << " collisions checked (" << walls_first << " times a wall collision came"
                  << " first), worst relative time error " << worst << ", " << ties
                  << " near-ties");
@@ -346,6 +349,16 @@ void check_against_all_pairs(double nu, int N, int collisions) {
   CHECK(wrong_pair == 0);
   CHECK(check_configuration(sim).ok(1e-9));
 }
+
+// Both neighbour policies, each in its own subcase (a failed REQUIRE in one does not skip
+// the other), with the same gas: 60 rods at ν = 0.5, 120 disks or spheres at ν = 0.3.
+template <int d, class Walls>
+void check_both_policies_against_all_pairs() {
+  const double nu = d == 1 ? 0.5 : 0.3;
+  const int N = d == 1 ? 60 : 120;
+  SUBCASE("cells") { check_against_all_pairs<d, neighbours::Cells, Walls>(nu, N, 600); }
+  SUBCASE("lists") { check_against_all_pairs<d, neighbours::Shell, Walls>(nu, N, 600); }
+}
 }  // namespace
 
 // (With cells the boxes are 119, 17 and 5 cells wide in 1-, 2- and 3-D, so scans run both
@@ -353,18 +366,10 @@ void check_against_all_pairs(double nu, int N, int collisions) {
 // the minimum image.)
 TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box)",
                    D, SHAKEN_ALL_DIMS) {
-  constexpr int d = D::value;
-  const double nu = d == 1 ? 0.5 : 0.3;
-  const int N = d == 1 ? 60 : 120;
-  check_against_all_pairs<d, neighbours::Cells>(nu, N, 600);
-  check_against_all_pairs<d, neighbours::Shell>(nu, N, 600);
+  check_both_policies_against_all_pairs<D::value, walls::Periodic>();
 }
 
 TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling)", D,
                    SHAKEN_ALL_DIMS) {
-  constexpr int d = D::value;
-  const double nu = d == 1 ? 0.5 : 0.3;
-  const int N = d == 1 ? 60 : 120;
-  check_against_all_pairs<d, neighbours::Cells, walls::PlateCeiling>(nu, N, 600);
-  check_against_all_pairs<d, neighbours::Shell, walls::PlateCeiling>(nu, N, 600);
+  check_both_policies_against_all_pairs<D::value, walls::PlateCeiling>();
 }

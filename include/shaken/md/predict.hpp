@@ -92,13 +92,15 @@ inline double cell_exit_time(double x, double v, double g, double lo, double hi,
 /// and the factors 2 are exact), i.e. d / v; outside that range this one is the exact d / |v|.
 /// A NaN distance gives a NaN time (never the earliest), as in cell_exit_time.
 /// Without branches: the sign of v is a coin toss, so a branch on it mispredicts every other
-/// time (and g++ turns a plain `?:` on it into one).
+/// time (and g++ turns a plain `?:` on it into one). For v = ±0 the divisor is replaced by 1
+/// (the quotient is discarded): no division by zero, so no floating-point exception flag.
 inline double line_exit_time(double x, double v, double lo, double hi, bool& up) {
   up = v > 0.0;
   const double d = select_bits(up, hi - x, x - lo);  // distance to the wall ahead
   const double s = std::abs(v);                      // speed towards it (> 0 unless v = 0)
-  const double tau = (d < 0.0 ? 0.0 : d) / s;        // d < 0: past it already, 0 / s = +0
-  return select_bits(s > 0.0, tau, never);
+  const bool moving = s > 0.0;
+  const double tau = (d < 0.0 ? 0.0 : d) / select_bits(moving, s, 1.0);  // d < 0: past it, +0
+  return select_bits(moving, tau, never);
 }
 
 /// Skin of a neighbour list (the simulator's neighbours::Shell): a particle at offset d
