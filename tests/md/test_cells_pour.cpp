@@ -1,4 +1,6 @@
 // Cell list and initial state.
+#include <cmath>
+#include <random>
 #include <set>
 
 #include <shaken/core/layer.hpp>
@@ -31,6 +33,30 @@ TEST_CASE("cell list: widths >= sigma, wrap shifts, neighbours cover every conta
   CHECK(c.coord(1)[0] == 0);
   CHECK(c.move(1, 0, -1) == 22.0);
   CHECK_THROWS_AS((CellList<2>({2.5, 10.0}, {true, false}, 1)), InvalidParameter);
+}
+
+TEST_CASE("cell list: the minimum image is the nearest image (1e5 separations)") {
+  // Against the images dx + kL, k = -3 … 3, searched by brute force: the same magnitude
+  // (ties at exactly ±L/2 may go either way) and an integer number of box lengths away.
+  CellList<3> c({22.0, 7.3, 320.0}, {true, true, false}, 1);
+  std::mt19937_64 gen(3);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  int bad = 0;
+  for (int n = 0; n < 100000; ++n) {
+    const int a = n % 2;
+    const double L = c.length(a), dx = L * u(gen);
+    double best = dx;
+    for (int k = -3; k <= 3; ++k)
+      if (std::abs(dx + k * L) < std::abs(best)) best = dx + k * L;
+    const double m = c.minimum_image(a, dx);
+    const double k = (m - dx) / L;
+    if (std::abs(std::abs(m) - std::abs(best)) > 1e-12 * L) ++bad;
+    if (std::abs(k - std::round(k)) > 1e-12) ++bad;
+  }
+  CHECK(bad == 0);
+  CHECK(c.minimum_image(0, 0.0) == 0.0);
+  CHECK(c.minimum_image(0, 21.0) == doctest::Approx(-1.0).epsilon(1e-15));
+  CHECK(c.minimum_image(1, -7.0) == doctest::Approx(0.3).epsilon(1e-14));
 }
 
 TEST_CASE_TEMPLATE("cell list: wraps_around(c) iff a shift of c's neighbourhood is non-zero", D,

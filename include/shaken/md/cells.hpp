@@ -67,6 +67,10 @@ class CellList {
   double length(int a) const noexcept { return len_[a]; }
   double inv_length(int a) const noexcept { return inv_len_[a]; }
   bool periodic(int a) const noexcept { return periodic_[a]; }
+  /// The minimum image of a separation dx along periodic axis a: dx − L round(dx / L).
+  double minimum_image(int a, double dx) const noexcept {
+    return dx - len_[a] * std::nearbyint(dx * inv_len_[a]);
+  }
   std::size_t n_cells() const noexcept { return first_.size(); }
   const std::array<int, Dim>& coord(int i) const noexcept { return coord_[i]; }
   std::size_t memory_bytes() const noexcept {

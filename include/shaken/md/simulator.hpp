@@ -571,7 +571,7 @@ class EventDriven {
     evaluate_pairs(i, n, nbr_.data() + static_cast<std::size_t>(i) * ncap_,
                    [&](std::size_t, int a, double dr) {
                      if (a >= periodic_axes) return dr;
-                     return dr - cells_.length(a) * std::nearbyint(dr * cells_.inv_length(a));
+                     return cells_.minimum_image(a, dr);
                    });
   }
 
@@ -847,10 +847,7 @@ class EventDriven {
         advance(a, now_, g_);
         advance(b, now_, g_);
         Vec<Dim> dr = a.r - b.r;
-        for (int ax = 0; ax < periodic_axes; ++ax) {
-          const double L = cells_.length(ax);
-          dr[ax] -= L * std::nearbyint(dr[ax] / L);
-        }
+        for (int ax = 0; ax < periodic_axes; ++ax) dr[ax] = cells_.minimum_image(ax, dr[ax]);
         const double dist = dr.norm();
         const Vec<Dim> k = dr / dist;
         const PairOutcome o = collide_pair<Dim>(a.v, b.v, k, law_);
