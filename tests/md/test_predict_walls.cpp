@@ -68,14 +68,18 @@ TEST_CASE("cell exit time never misses the first boundary crossing (1e5 cases)")
 }
 
 TEST_CASE("line exit time raises no floating-point exception at rest (v = +0 and -0)") {
-  // (volatile: computed at run time, not folded by the compiler)
+  // Inputs and results volatile: read at run time, and each result stored before the flags
+  // are read (g++ does not implement FENV_ACCESS, so it could otherwise move the divisions
+  // past fetestexcept).
   volatile double vp = 0.0, vm = -0.0, x = 0.25;
+  volatile double a = 0.0, b = 0.0, c = 0.0;
   bool up = true;
   std::feclearexcept(FE_ALL_EXCEPT);
-  const double a = line_exit_time(x, vp, 0.0, 1.0, up);
-  const double b = line_exit_time(x, vm, 0.0, 1.0, up);
-  const double c = line_exit_time(0.0, vp, 0.0, 1.0, up);  // on the boundary: 0 / 0 before
-  CHECK(std::fetestexcept(FE_DIVBYZERO | FE_INVALID) == 0);
+  a = line_exit_time(x, vp, 0.0, 1.0, up);
+  b = line_exit_time(x, vm, 0.0, 1.0, up);
+  c = line_exit_time(0.0, vp, 0.0, 1.0, up);  // on the boundary: 0 / 0 before
+  const int raised = std::fetestexcept(FE_DIVBYZERO | FE_INVALID);
+  CHECK(raised == 0);
   CHECK(a == never);
   CHECK(b == never);
   CHECK(c == never);

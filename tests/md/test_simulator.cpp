@@ -350,26 +350,32 @@ void check_against_all_pairs(double nu, int N, int collisions) {
   CHECK(check_configuration(sim).ok(1e-9));
 }
 
-// Both neighbour policies, each in its own subcase (a failed REQUIRE in one does not skip
-// the other), with the same gas: 60 rods at ν = 0.5, 120 disks or spheres at ν = 0.3.
-template <int d, class Walls>
-void check_both_policies_against_all_pairs() {
+// The gas of the four cases below: 60 rods at ν = 0.5, 120 disks or spheres at ν = 0.3.
+// (One test case per policy and geometry, so that a failed REQUIRE in one skips no other.)
+template <int d, class Neighbours, class Walls>
+void check_against_all_pairs_600() {
   const double nu = d == 1 ? 0.5 : 0.3;
   const int N = d == 1 ? 60 : 120;
-  SUBCASE("cells") { check_against_all_pairs<d, neighbours::Cells, Walls>(nu, N, 600); }
-  SUBCASE("lists") { check_against_all_pairs<d, neighbours::Shell, Walls>(nu, N, 600); }
+  check_against_all_pairs<d, Neighbours, Walls>(nu, N, 600);
 }
 }  // namespace
 
 // (With cells the boxes are 119, 17 and 5 cells wide in 1-, 2- and 3-D, so scans run both
 // with image shifts, next to a periodic face, and without, in the interior; the lists use
 // the minimum image.)
-TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box)",
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box, cells)",
                    D, SHAKEN_ALL_DIMS) {
-  check_both_policies_against_all_pairs<D::value, walls::Periodic>();
+  check_against_all_pairs_600<D::value, neighbours::Cells, walls::Periodic>();
 }
-
-TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling)", D,
-                   SHAKEN_ALL_DIMS) {
-  check_both_policies_against_all_pairs<D::value, walls::PlateCeiling>();
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs and images (periodic box, lists)",
+                   D, SHAKEN_ALL_DIMS) {
+  check_against_all_pairs_600<D::value, neighbours::Shell, walls::Periodic>();
+}
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling, cells)",
+                   D, SHAKEN_ALL_DIMS) {
+  check_against_all_pairs_600<D::value, neighbours::Cells, walls::PlateCeiling>();
+}
+TEST_CASE_TEMPLATE("every pair collision is the earliest contact over all pairs (plate and ceiling, lists)",
+                   D, SHAKEN_ALL_DIMS) {
+  check_against_all_pairs_600<D::value, neighbours::Shell, walls::PlateCeiling>();
 }
