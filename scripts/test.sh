@@ -6,9 +6,9 @@
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
 #   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
 #   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine, clean
-#                             clone at 0cd9bcf (2026-12-17, `CI=true bash .ci/run`): 3120 s,
-#                             step 1 348 s, step 2 1861 s, step 3 70 s, step 4 841 s (at
-#                             c514630 3388 s; at
+#                             clone at e784b92 (2026-12-17, `CI=true bash .ci/run`): 3269 s,
+#                             step 1 418 s, step 2 1865 s, step 3 67 s, step 4 919 s (at
+#                             0cd9bcf 3120 s; at c514630 3388 s; at
 #                             1fa9301: 3582 s, step 2 2242 s with its continuum long runs,
 #                             150 and 130 cycles, 1912 and 1061 s; step 4 807 s since the
 #                             sanitize preset dropped ASan's use-after-scope poisoning, 2864 s
