@@ -22,10 +22,41 @@ target_include_directories(shaken INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shaken INTERFACE Eigen3::Eigen xsimd)
 
+# The instruction set of the project's own targets (never forced on consumers): `native`
+# for the presets a user runs, a fixed level (x86-64-v3 = AVX2, x86-64-v4 = AVX-512) where
+# a build must mean the same on every CPU (scripts/test.sh).
+set(SHAKEN_MARCH "" CACHE STRING
+    "-march= of shaken's own targets (native, x86-64-v3, x86-64-v4, ...; empty: compiler default)")
+if(PROJECT_IS_TOP_LEVEL AND SHAKEN_MARCH)
+  add_compile_options(-march=${SHAKEN_MARCH})
+endif()
+
 # Warning flags for the project's own targets only (never forced on consumers).
+#
+# GCC's flow-sensitive warnings are computed after inlining and vectorisation, so whether
+# they fire depends on the instruction set and on instrumentation: with -march=native they
+# change with the CPU the build meets (GCC 12, -march=native on a Zen 5 host under ASan:
+# -Wmaybe-uninitialized in std::variant's destructor, not on a Zen 3 host), and under the
+# sanitizers they misfire. Where SHAKEN_FLOW_WARNINGS_FATAL is OFF (the default for
+# -march=native, and the sanitize preset) they stay warnings; scripts/test.sh builds with
+# them fatal at both fixed levels, x86-64-v3 and x86-64-v4, so that its verdict is the same
+# on every CPU (docs/robustness.md, "Builds independent of the CPU").
+set(_flow_default ON)
+if(SHAKEN_MARCH STREQUAL "native")
+  set(_flow_default OFF)
+endif()
+option(SHAKEN_FLOW_WARNINGS_FATAL
+       "GCC's flow-sensitive warnings (maybe-uninitialized, array-bounds, ...) are errors"
+       ${_flow_default})
+set(SHAKEN_FLOW_WARNINGS maybe-uninitialized array-bounds stringop-overflow stringop-overread
+    restrict free-nonheap-object dangling-pointer use-after-free)
 add_library(shaken_warnings INTERFACE)
 target_compile_options(shaken_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${SHAKEN_WERROR}>:-Werror>)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND SHAKEN_WERROR AND NOT SHAKEN_FLOW_WARNINGS_FATAL)
+  list(TRANSFORM SHAKEN_FLOW_WARNINGS PREPEND "-Wno-error=" OUTPUT_VARIABLE _flow_flags)
+  target_compile_options(shaken_warnings INTERFACE ${_flow_flags})
+endif()
 
 # --------------------------------------------------------------- own targets
 if(PROJECT_IS_TOP_LEVEL)

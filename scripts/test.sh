@@ -1,19 +1,17 @@
 #!/usr/bin/env bash
 # The test command. Installs the missing Debian packages, then
-#   1. builds the `test` preset (optimised, assertions on) and runs the unit suite,
+#   1. builds the `test` preset (optimised, assertions on) at the fixed x86-64 level this CPU
+#      runs (x86-64-v4 on an AVX-512 CPU, x86-64-v3 on an AVX2 one; glibc's own check) with
+#      every warning an error, and runs the unit suite,
 #   2. runs the long physics validation (ctest label `validation`),
-#   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
+#   3. compiles the same tree at the other fixed level (preset strict-avx2 or strict-avx512,
+#      compile only), so that both levels are built warning-strict on every CPU and the
+#      verdict does not depend on the CPU the command meets (docs/robustness.md),
+#   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
-#   4. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all four (what CI runs). On the 2-core Zen 3 machine, clean
-#                             clone at e784b92 (2026-12-17, `CI=true bash .ci/run`): 3269 s,
-#                             step 1 418 s, step 2 1865 s, step 3 67 s, step 4 919 s (at
-#                             0cd9bcf 3120 s; at c514630 3388 s; at
-#                             1fa9301: 3582 s, step 2 2242 s with its continuum long runs,
-#                             150 and 130 cycles, 1912 and 1061 s; step 4 807 s since the
-#                             sanitize preset dropped ASan's use-after-scope poisoning, 2864 s
-#                             before). The AVX-512 machine took 3202 s (2026-12-16) before
-#                             these changes.
+#   5. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
+#   scripts/test.sh           all five (what CI runs). Timings: docs/robustness.md,
+#                             "The test command's time".
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,11 +23,25 @@ quick=0
 
 t0=$(date +%s)
 lap() { echo "shaken: $1 finished after $(( $(date +%s) - t0 )) s"; }
-cmake --workflow --preset test
+# The highest fixed level this CPU runs, as the dynamic loader reports it.
+level=$(/lib64/ld-linux-x86-64.so.2 --help 2>/dev/null |
+        awk '/^ *x86-64-v[34] \(supported/ {print $1; exit}')
+case "$level" in
+  x86-64-v4) other=strict-avx2 ;;
+  x86-64-v3) other=strict-avx512 ;;
+  *) echo "shaken: this CPU runs neither x86-64-v3 nor x86-64-v4 code" >&2; exit 1 ;;
+esac
+echo "shaken: the test build targets $level; $other is compiled only"
+cmake --preset test -DSHAKEN_MARCH="$level" -DSHAKEN_FLOW_WARNINGS_FATAL=ON
+cmake --build --preset test
+ctest --preset test
 lap "unit suite"
 if [ "$quick" = 0 ]; then
   ctest --preset validation
   lap "validation"
+  cmake --preset "$other"
+  cmake --build --preset "$other"
+  lap "compile-only build $other"
   cmake --workflow --preset fuzz
   lap "fuzz smoke run"
   cmake --workflow --preset sanitize
