@@ -1,3 +1,3 @@
 shaken_add_tests(core_tests LABEL core
-  SOURCES test_shaking.cpp test_plate.cpp test_layer.cpp test_error.cpp)
+  SOURCES test_shaking.cpp test_plate.cpp test_layer.cpp test_error.cpp test_stall.cpp)
 target_compile_definitions(core_tests PRIVATE SHAKEN_CMAKE_VERSION="${PROJECT_VERSION}")

@@ -15,3 +15,4 @@ shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation
 shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)
 shaken_add_tests(hydro_muscl_kernel_tests LABEL hydro SOURCES test_muscl_kernels.cpp)
 shaken_add_tests(hydro_m_vs_r_tests LABEL validation SOURCES test_m_vs_r.cpp)
+shaken_add_tests(hydro_watchdog_tests LABEL hydro SOURCES test_watchdog.cpp)

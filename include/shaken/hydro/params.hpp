@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shaken/core/shaking.hpp"
+#include "shaken/core/stall.hpp"
 
 namespace shaken::hydro {
 
@@ -146,6 +147,11 @@ struct Params {
   MusclControls muscl{};
   int threads = 0;                ///< OpenMP threads over columns (0: runtime default)
   bool stop_on_fault = true;      ///< throw SolverFault on NaN/inf
+  /// The step watchdog: every 10^4 steps the clock must have advanced by 10^-4 (a mean
+  /// step of 10^-8 √(σ/g), a thousand times below scheme R's floor dt_min and ten thousand
+  /// below the smallest step scheme M takes in the study), else advance_to throws Stalled
+  /// naming the binding limit (docs/robustness.md, "Runs that never end"). window 0: off.
+  StallRule stall{10000, 1e-4};
 
   static constexpr std::array<double, GridDim - 1> filled(double v) {
     std::array<double, GridDim - 1> a{};

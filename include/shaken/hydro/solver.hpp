@@ -14,7 +14,9 @@
 
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -76,16 +78,29 @@ class Solver {
   // ----------------------------------------------------------------- running
   /// Advance to exactly t (t >= time()).
   void advance_to(double t) {
+    advance_to(t, [] { return false; });
+  }
+  /// As advance_to(t), but polls `stop()` after every step and returns false as soon as it
+  /// says true (time() is then that of the last step); true once t is reached.
+  template <class Stop>
+    requires std::predicate<Stop&>
+  bool advance_to(double t, Stop&& stop) {
     require_finite("t", t);
     if (t < time())
       throw InvalidParameter("t", t, "[time() = " + InvalidParameter::format(time()) + ", inf)");
     const auto g = [this](double tt) { return effective_gravity(tt); };
-    while (engine_.state().time < t) engine_.step(t, g);
+    while (engine_.state().time < t) {
+      engine_.step(t, g);
+      watch_progress();
+      if (stop()) return engine_.state().time >= t;
+    }
+    return true;
   }
   /// One untruncated step.
   void step() {
     engine_.step(std::numeric_limits<double>::infinity(),
                  [this](double tt) { return effective_gravity(tt); });
+    watch_progress();
   }
   /// Output hook: advance to each requested time in turn (ascending) and call f(*this).
   template <class F>
@@ -183,6 +198,7 @@ class Solver {
   /// Restore a state taken from a solver with the same parameters; the run then continues
   /// bit for bit as the original would have.
   void restore(const StateType& s) {
+    watch_.restart();
     const std::size_t N = engine_.grid().size();
     for (const auto& f : s.fields)
       if (f.size() != N)
@@ -201,7 +217,26 @@ class Solver {
   }
 
  private:
+  // The watchdog (Params::stall), after every step.
+  void watch_progress() {
+    const StallRule& rule = prm_.stall;
+    if (rule.window == 0 || engine_.state().steps % rule.window != 0) return;
+    if (watch_.stalled(time(), rule)) [[unlikely]] throw_stalled();
+  }
+  [[noreturn, gnu::cold, gnu::noinline]] void throw_stalled() const {
+    const auto& d = engine_.diagnostics();
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "continuum stalled at t = %.17g: %llu steps advanced the clock by %.3g (less "
+                  "than stall.min_advance = %.3g); the step collapsed to dt = %.3g, its limits: "
+                  "diffusive %.3g, advective %.3g, cooling %.3g",
+                  time(), static_cast<unsigned long long>(prm_.stall.window), watch_.last_advance(),
+                  prm_.stall.min_advance, dt(), d.dt_diffusive, d.dt_advective, d.dt_cooling);
+    throw Stalled(buf);
+  }
+
   static void validate(const ParamsType& p) {
+    p.stall.validate("stall");
     require_non_negative("g", p.g);
     require_positive("Lz", p.Lz);
     require_positive("dz", p.dz);
@@ -356,6 +391,7 @@ class Solver {
 
   ParamsType prm_;
   Engine engine_;
+  StallWatch watch_{};
   double omega_ = 0.0, amplitude_ = 0.0, gamma_ = 0.0, t0_ = 0.0;
 };
 

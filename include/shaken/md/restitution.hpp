@@ -28,12 +28,22 @@ struct Elastic {
   void validate() const {}
 };
 
-/// ε = e for every impact speed.
+/// ε = e for every impact speed, except that approaches slower than `elastic_below` are
+/// elastic: the collapse guard. With a speed-independent e < 1 a particle resting on the
+/// plate, or a dense cluster, collides ever faster, infinitely often in a finite time
+/// (inelastic collapse: McNamara & Young, Phys. Rev. E 50, R28 (1994)), and the event loop
+/// stalls. Below the guard's speed the impacts are elastic, so the collision rate stays
+/// finite; the guard's effect on the layer is measured in docs/md.md ("Constant
+/// restitution and its collapse guard"). elastic_below = 0: no guard.
 struct Constant {
   double e = 0.9;
-  double operator()(double) const noexcept { return e; }
+  double elastic_below = 0.0;  ///< normal speed |v_n| below which ε = 1 (in √(gσ))
+  double operator()(double vn) const noexcept { return vn < elastic_below ? 1.0 : e; }
   double nominal() const noexcept { return e; }
-  void validate() const { require_range("e", e, 0.0, 1.0, Bounds::closed); }
+  void validate() const {
+    require_range("e", e, 0.0, 1.0, Bounds::closed);
+    require_range("elastic_below", elastic_below, 0.0, 1e3, Bounds::closed);
+  }
 };
 
 /// Bizon et al. (1998): ε = 1 − (1−e)(|v_n|/v₀)^{3/4} for |v_n| < v₀, else e. v₀ = √(gσ) = 1

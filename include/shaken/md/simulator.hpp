@@ -16,13 +16,16 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -31,6 +34,7 @@
 #include "shaken/core/error.hpp"
 #include "shaken/core/layer.hpp"
 #include "shaken/core/plate.hpp"
+#include "shaken/core/stall.hpp"
 #include "shaken/md/cells.hpp"
 #include "shaken/md/check.hpp"
 #include "shaken/md/collide.hpp"
@@ -73,6 +77,13 @@ struct Shell {
 };
 }  // namespace neighbours
 
+/// The event loop polls its stop predicate and watchdog every kPollEvents popped events
+/// (about 10 ms of work at 10^6 events/s).
+inline constexpr std::uint64_t kPollEvents = std::uint64_t{1} << 14;
+
+/// How run_until(t_end, stop) ended.
+enum class RunEnd { reached, stopped };
+
 template <int Dim, class Restitution = restitution::VelocityDependent>
 struct Params {
   Layer<Dim> layer{};              ///< box, ceiling height (or vertical period), N
@@ -88,6 +99,11 @@ struct Params {
   double cycle_period = 0.0;       ///< cycle length for budget/sync (0: 2π/ω if the plate moves)
   int sync_every_cycles = 0;       ///< synchronize() every k cycles (0: never)
   double skin = 0.2;               ///< neighbours::Shell: skin radius δ (σ), in (0, 0.5]
+  /// The event loop's watchdog: every 2^22 popped events the clock must have advanced by
+  /// 10^-6 (√(σ/g)), else run_until throws Stalled (docs/robustness.md, "Runs that never
+  /// end"). A window of 4·10^6 events covers tens of cycles of the reference layer; even
+  /// 10^7 particles near jamming need about 0.04 time units for it. window 0: off.
+  StallRule stall{std::uint64_t{1} << 22, 1e-6};
 
   void validate(bool periodic_vertical) const {
     layer.validate();
@@ -105,6 +121,10 @@ struct Params {
     // below half the shortest box the cells allow, 3(1 + 2δ), so its minimum image is the
     // right one (docs/md.md)
     if (!(skin > 0.0 && skin <= 0.5)) throw InvalidParameter("skin", skin, "(0, 0.5]");
+    stall.validate("stall");
+    if (stall.window % kPollEvents != 0)
+      throw InvalidParameter("stall.window", std::to_string(stall.window),
+                             "a multiple of " + std::to_string(kPollEvents));
     if (periodic_vertical) {
       if (gravity != 0.0) throw InvalidParameter("gravity", gravity, "{0} in a periodic box");
       if (plate.amplitude != 0.0)
@@ -262,8 +282,21 @@ class EventDriven {
   // ------------------------------------------------------------------- running
   /// Processes every event with time <= t_end; afterwards time() == t_end.
   void run_until(double t_end) {
-    while (!queue_.empty() && queue_.top().t <= t_end) step();
+    run_until(t_end, [] { return false; });
+  }
+  /// As run_until(t_end), but polls `stop()` every kPollEvents popped events and returns
+  /// RunEnd::stopped as soon as it says true, between two events (time() is then that of
+  /// the last event, and the state is consistent: state() can be taken, the run can go on).
+  template <class Stop>
+    requires std::predicate<Stop&>
+  RunEnd run_until(double t_end, Stop&& stop) {
+    while (!queue_.empty() && queue_.top().t <= t_end) {
+      step();
+      if ((pops_ & (kPollEvents - 1)) == 0 && stop()) [[unlikely]]
+        return RunEnd::stopped;
+    }
     if (t_end > now_) now_ = t_end;
+    return RunEnd::reached;
   }
   /// Runs k plate cycles (or k cycle_period) from the current time.
   void run_cycles(double k) {
@@ -276,8 +309,11 @@ class EventDriven {
     const Event e = queue_.pop();
     if (event_time_regressed(e.t, now_)) [[unlikely]] throw_event_time_regression(e, now_);
     process(e);
+    if ((++pops_ & (kPollEvents - 1)) == 0) [[unlikely]] watch_progress();
     return true;
   }
+  /// Popped queue entries since construction (stale ones included).
+  std::uint64_t pops() const noexcept { return pops_; }
   /// Processes collisions until `n` more collisions have happened.
   void run_collisions(std::uint64_t n) {
     const std::uint64_t target = counters_.collisions() + n;
@@ -827,6 +863,55 @@ class EventDriven {
     return t;
   }
 
+  // The watchdog (Params::stall): called every kPollEvents pops.
+  void watch_progress() {
+    const StallRule& rule = p_.stall;
+    if (rule.window == 0 || pops_ % rule.window != 0) return;
+    if (watch_.stalled(now_, rule)) [[unlikely]] throw_stalled();
+    window_start_ = counters_;
+  }
+  [[noreturn, gnu::cold, gnu::noinline]] void throw_stalled() {
+    const Counters a = window_start_, b = counters_;  // the window, before the look below
+    const double advance = watch_.last_advance();
+    // the particles of the next events name the culprits (the stuck state repeats)
+    std::vector<std::pair<std::int32_t, int>> who;
+    auto note = [&](std::int32_t i) {
+      if (i < 0) return;
+      for (auto& w : who)
+        if (w.first == i) return void(++w.second);
+      who.emplace_back(i, 1);
+    };
+    for (int k = 0; k < 64 && !queue_.empty(); ++k) {
+      const Event& e = queue_.top();
+      if (e.kind != EventKind::sample && e.kind != EventKind::cycle) {
+        note(e.i);
+        if (e.kind == EventKind::pair) note(e.j);
+      }
+      const Event x = queue_.pop();
+      process(x);
+    }
+    std::sort(who.begin(), who.end(), [](auto& x, auto& y) { return x.second > y.second; });
+    std::string names;
+    for (std::size_t k = 0; k < who.size() && k < 6; ++k)
+      names += (k ? ", " : "") + std::to_string(who[k].first) + " (" +
+               std::to_string(who[k].second) + ")";
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "MD stalled at t = %.17g: %llu events advanced the clock by %.3g (less than "
+                  "stall.min_advance = %.3g): %llu pair, %llu plate, %llu ceiling collisions, "
+                  "%llu at the previous collision's time, %llu stale; particles of the next "
+                  "events (count): %s. Inelastic collapse (a constant restitution without a "
+                  "collapse guard?) or events that do not advance the clock.",
+                  now_, static_cast<unsigned long long>(p_.stall.window), advance,
+                  p_.stall.min_advance, static_cast<unsigned long long>(b.pair - a.pair),
+                  static_cast<unsigned long long>(b.plate - a.plate),
+                  static_cast<unsigned long long>(b.ceiling - a.ceiling),
+                  static_cast<unsigned long long>(b.same_time - a.same_time),
+                  static_cast<unsigned long long>(b.stale - a.stale),
+                  names.empty() ? "none" : names.c_str());
+    throw Stalled(buf);
+  }
+
   void process(const Event& e) {
     if (e.t > now_) now_ = e.t;
     switch (e.kind) {
@@ -986,6 +1071,9 @@ class EventDriven {
   std::int64_t next_cycle_ = 1;
   std::vector<CycleBudget> budget_;
   std::vector<Observer> observers_;
+  std::uint64_t pops_ = 0;
+  StallWatch watch_{};
+  Counters window_start_{};
 };
 
 }  // namespace shaken::md

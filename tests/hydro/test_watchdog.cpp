@@ -1,0 +1,52 @@
+// Runs that never end (docs/robustness.md), continuum side: a collapsed step is stopped by
+// the solver's watchdog, and advance_to's stop predicate leaves a state that continues
+// bit-identically.
+#include <shaken/core/shaking.hpp>
+#include <shaken/hydro/solver.hpp>
+
+#include "test_util.hpp"
+
+using namespace shaken;
+using namespace shaken::hydro;
+
+TEST_CASE_TEMPLATE("a step that has collapsed is stopped by the watchdog, naming its limits", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  Params<d, model::Spheres> p;
+  p.shaking = Shaking::from_S_Gamma(8.0, 28.3, 4.30);
+  p.Lz = 20.0;
+  p.box = Params<d, model::Spheres>::filled(6.0);
+  // scheme R held at a step of 1e-9: 100 steps advance the clock by 1e-7 < 1e-4
+  p.reference.dt_initial = p.reference.dt_min = p.reference.dt_max = 1e-9;
+  p.stall = StallRule{100, 1e-4};
+  Solver<d, model::Spheres> s(p);
+  const double t0 = s.time();
+  CHECK_THROWS_WITH_AS(s.advance_to(t0 + 1.0), doctest::Contains("continuum stalled"), Stalled);
+  CHECK(s.steps() == 200);  // the first window only starts the watch
+  // the same run with a normal step floor is not stopped
+  p.reference.dt_initial = p.reference.dt_min = 1e-5;
+  p.reference.dt_max = 2e-3;
+  Solver<d, model::Spheres> ok(p);
+  CHECK_NOTHROW(ok.advance_to(ok.time() + 0.05));
+}
+
+TEST_CASE_TEMPLATE("advance_to stops when asked and continues bit-identically", D,
+                   SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  Params<d, model::Spheres> p;
+  p.shaking = Shaking::from_S_Gamma(8.0, 28.3, 4.30);
+  p.Lz = 20.0;
+  p.box = Params<d, model::Spheres>::filled(6.0);
+  Solver<d, model::Spheres> whole(p), parts(p);
+  const double t_end = whole.time() + 0.1;
+  whole.advance_to(t_end);
+  REQUIRE(whole.steps() > 20);
+  int polls = 0;
+  CHECK_FALSE(parts.advance_to(t_end, [&] { return ++polls == 7; }));
+  CHECK(parts.steps() == 7);
+  CHECK(parts.time() < t_end);
+  CHECK(parts.advance_to(t_end, [] { return false; }));
+  CHECK(parts.steps() == whole.steps());
+  for (std::size_t f = 0; f < whole.state().fields.size(); ++f)
+    CHECK(parts.state().fields[f] == whole.state().fields[f]);
+}
