@@ -44,7 +44,7 @@ if(SHAKEN_HEADER_CHECK)
   target_link_libraries(shaken_header_check PRIVATE shaken::shaken shaken_warnings)
 endif()
 
-foreach(dir core md hydro analysis io cli docs)
+foreach(dir core md hydro analysis io cli docs robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

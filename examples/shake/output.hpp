@@ -8,8 +8,14 @@
 //                      written by shake_hydro_impl.hpp; physics.md §4.7)
 // Masked values (T where ν < 0.01, heights no sample reached) are empty fields.
 
+#include <fcntl.h>
+#include <limits.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -130,6 +136,55 @@ inline nlohmann::json write_run_tables(const std::filesystem::path& dir, const R
   }
   return {{"zmax_mean", zs.mean}, {"zmax_std", zs.stddev}, {"Pstar_max", zs.Pstar_max},
           {"fstar_r_max", zs.fstar_r_max}, {"k_max", zs.k_max}, {"samples", rec.zmax().size()}};
+}
+
+/// Makes `dir` ready for a run, or throws shaken::io::IoError (shake: exit 3) naming it:
+///  * every name in the path at most NAME_MAX bytes, the whole at most PATH_MAX;
+///  * a fresh run (resume = false) needs a folder that does not exist or is empty: a run's
+///    folder holds one run's files only, so rerunning into a used folder is refused rather
+///    than leaving the older run's tables beside the new ones (continue it with --resume, or
+///    remove it, or choose another --out);
+///  * the folder is created (a file in its place or above it, no permission, a read-only
+///    file system: refused) and must take a new file;
+///  * temporaries of killed writers in it are removed (atomic_file.hpp).
+inline void prepare_run_folder(const std::filesystem::path& dir, bool resume) {
+  namespace fs = std::filesystem;
+  using shaken::io::IoError;
+  const std::string d = dir.string();
+  if (d.empty()) throw IoError("shaken: empty output folder name");
+  if (d.size() >= PATH_MAX)
+    throw IoError("shaken: output folder " + d.substr(0, 60) + "...: path of " +
+                  std::to_string(d.size()) + " bytes, at most " + std::to_string(PATH_MAX - 1));
+  for (const auto& part : dir)
+    if (part.string().size() > NAME_MAX)
+      throw IoError("shaken: output folder " + d.substr(0, 60) + "...: the name " + part.string().substr(0, 40) +
+                    "... has " + std::to_string(part.string().size()) + " bytes, at most " +
+                    std::to_string(NAME_MAX));
+  std::error_code ec;
+  const auto st = fs::status(dir, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw IoError("shaken: output folder " + d + " exists and is not a folder");
+  if (!resume && fs::is_directory(st)) {
+    fs::directory_iterator it(dir, ec);
+    if (ec) throw IoError("shaken: cannot read output folder " + d + ": " + ec.message());
+    if (it != fs::directory_iterator()) {
+      const std::string what =
+          fs::exists(dir / "checkpoint.bin")  ? "a killed run (continue it with --resume " + d + ")"
+          : fs::exists(dir / "manifest.json") ? std::string("a finished run")
+                                              : "files (" + it->path().filename().string() + ", ...)";
+      throw IoError("shaken: output folder " + d + " already holds " + what +
+                    "; a run's folder holds one run only: remove it or choose another --out");
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("shaken: cannot create output folder " + d + ": " + ec.message());
+  const std::string probe = (dir / (".shake_probe." + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw IoError("shaken: output folder " + d + " does not take new files: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+  shaken::io::remove_stale_temporaries(dir);
 }
 
 }  // namespace shake

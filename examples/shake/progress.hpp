@@ -1,9 +1,11 @@
 #pragma once
-// A progress bar on stderr (only when stderr is a terminal): cycles done, elapsed time and
-// the estimated time remaining.
+// Progress on stderr: cycles done, elapsed time and the estimated time remaining. On a
+// terminal a bar redrawn in place (every 0.25 s); into a log (stderr not a terminal) one
+// line every `log_interval` seconds, so that a long run in a batch job shows it is alive.
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -12,8 +14,10 @@ namespace shake {
 
 class Progress {
  public:
+  static constexpr double log_interval = 10.0;  ///< seconds between lines into a log
+
   Progress(std::string label, double total, bool enabled = true)
-      : label_(std::move(label)), total_(total), enabled_(enabled && ::isatty(2) == 1),
+      : label_(std::move(label)), total_(total), enabled_(enabled), tty_(::isatty(2) == 1),
         start_(std::chrono::steady_clock::now()) {}
   ~Progress() { finish(); }
 
@@ -24,13 +28,18 @@ class Progress {
   void update(double done) {
     if (!enabled_) return;
     const double now = elapsed();
-    if (now - last_ < 0.25 && done < total_) return;
+    if (now - last_ < (tty_ ? 0.25 : log_interval) && (done < total_ || !tty_)) return;
     last_ = now;
     const double frac = total_ > 0 ? std::min(1.0, done / total_) : 1.0;
+    const double left = frac > 0 ? now * (1 - frac) / frac : 0.0;
+    if (!tty_) {
+      std::fprintf(stderr, "%s: %.0f/%.0f cycles, %.0f s elapsed, ~%.0f s left\n", label_.c_str(),
+                   done, total_, now, left);
+      return;
+    }
     const int width = 30, filled = static_cast<int>(frac * width);
     std::string bar(filled, '#');
     bar.resize(width, '.');
-    const double left = frac > 0 ? now * (1 - frac) / frac : 0.0;
     std::fprintf(stderr, "\r%s [%s] %.0f/%.0f cycles, %.0f s elapsed, ~%.0f s left   ",
                  label_.c_str(), bar.c_str(), done, total_, now, left);
     std::fflush(stderr);
@@ -46,9 +55,10 @@ class Progress {
   std::string label_;
   double total_;
   bool enabled_;
+  bool tty_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_;
-  double last_ = -1.0;
+  double last_ = 0.0;  // into a log: the first line after log_interval seconds
 };
 
 }  // namespace shake

@@ -8,10 +8,18 @@
 //    and continues; the result tables are bit-identical to those of an uninterrupted run
 //    (the manifest's wall time naturally differs).
 //  * On SIGINT/SIGTERM the run finishes the current cycle, writes a checkpoint and exits
-//    with status 130 (the conventional 128 + SIGINT) so that a caller can resume it.
+//    with status 130 (the conventional 128 + SIGINT) so that a caller can resume it. A cycle
+//    that does not end within StopGrace::seconds (a long cycle, a stuck run) is left in the
+//    middle: the state of the last cycle end a checkpoint can be taken at, kept in memory,
+//    is written instead. The engines poll for the signal inside their loops (every 2^14
+//    MD events, every continuum step). A second SIGINT/SIGTERM ends the process at once
+//    (status 130; the files already written are whole: every write is atomic).
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -24,15 +32,26 @@
 
 namespace shake {
 
+inline std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
+  return dir / "checkpoint.bin";
+}
+
 /// Thrown after a checkpoint was written because a stop signal arrived.
 struct Interrupted : std::runtime_error {
   explicit Interrupted(const std::string& dir)
       : std::runtime_error("interrupted; checkpoint written, continue with --resume " + dir) {}
+  /// Stopped in the middle of a cycle; `what` says which checkpoint the folder holds.
+  struct MidCycle {};
+  Interrupted(MidCycle, const std::string& what)
+      : std::runtime_error("interrupted in the middle of a cycle; " + what) {}
 };
 
 namespace detail {
 inline volatile std::sig_atomic_t stop_flag = 0;
-inline void on_signal(int) { stop_flag = 1; }
+inline void on_signal(int) {
+  if (stop_flag) std::_Exit(130);  // the second signal: at once (async-signal-safe)
+  stop_flag = 1;
+}
 }  // namespace detail
 
 /// Installs the SIGINT/SIGTERM handlers (once per process).
@@ -42,8 +61,74 @@ inline void install_stop_handlers() {
 }
 inline bool stop_requested() noexcept { return detail::stop_flag != 0; }
 
-inline std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
-  return dir / "checkpoint.bin";
+/// The stop predicate of an engine's loop: true once a stop signal is more than `seconds`
+/// old, so that a cycle about to end still ends (and is checkpointed) normally.
+class StopGrace {
+ public:
+  static constexpr double seconds = 2.0;
+  bool expired() {
+    if (!stop_requested()) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (!seen_) {
+      seen_ = true;
+      since_ = now;
+    }
+    return std::chrono::duration<double>(now - since_).count() > seconds;
+  }
+
+ private:
+  bool seen_ = false;
+  std::chrono::steady_clock::time_point since_{};
+};
+
+/// The checkpoint payload of the last cycle end at which a checkpoint could have been
+/// written and was not (kept in memory), so that a stop in the middle of a cycle or a
+/// stall loses only the cycles since.
+class LastGood {
+ public:
+  /// `on_disk`: the cycle of the checkpoint the folder already holds (-1: none).
+  explicit LastGood(std::int64_t on_disk) : on_disk_(on_disk) {}
+  void keep(std::int64_t cycle, std::string payload) {
+    cycle_ = cycle;
+    payload_ = std::move(payload);
+  }
+  void written(std::int64_t cycle) {
+    on_disk_ = cycle;
+    payload_.clear();
+  }
+  /// Writes the kept state, if any, through `write(payload)`; says what the folder holds.
+  template <class Write>
+  std::string write(Write&& write, const std::filesystem::path& dir) {
+    if (!payload_.empty()) {
+      write(std::move(payload_));
+      written(cycle_);
+    }
+    if (on_disk_ < 0) return "no checkpoint was written (the run had not reached a cycle end at which one is taken)";
+    return "the checkpoint of cycle " + std::to_string(on_disk_) + " is in " +
+           checkpoint_path(dir).string() + " (continue with --resume " + dir.string() + ")";
+  }
+
+ private:
+  std::int64_t on_disk_ = -1, cycle_ = -1;
+  std::string payload_;
+};
+
+
+/// Restores a checkpointed state through `restore()` (which validates it, throwing
+/// InvalidParameter), after checking that its clock `t` is the end of its cycle `t_cycle`;
+/// either problem is a damaged file: IoError (exit 3) naming the checkpoint.
+template <class Restore>
+void restore_checked(const std::filesystem::path& dir, double t, double t_cycle, Restore&& restore) {
+  const std::string ck = checkpoint_path(dir).string();
+  if (!(std::abs(t - t_cycle) <= 1e-9 * (1.0 + std::abs(t_cycle))))
+    throw shaken::io::IoError("shaken: checkpoint " + ck + " holds time " +
+                              shaken::InvalidParameter::format(t) + ", not the end of its cycle (t = " +
+                              shaken::InvalidParameter::format(t_cycle) + ")");
+  try {
+    restore();
+  } catch (const shaken::InvalidParameter& e) {
+    throw shaken::io::IoError("shaken: checkpoint " + ck + " holds an invalid state: " + e.what());
+  }
 }
 
 /// Reads DIR/run.json (the options a run of `method` started with); IoError if absent,
@@ -101,6 +186,7 @@ inline MdOptions resolve_md_options(const MdOptions& given) {
   if (o.queue != "calendar" && o.queue != "heap")
     throw shaken::InvalidParameter("queue", o.queue, "calendar or heap");
   shaken::require_positive("bin", o.bin);
+  shaken::require_range("collapse-speed", o.collapse_speed, 0.0, 1.0, shaken::Bounds::closed);
   return o;
 }
 

@@ -78,7 +78,10 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   const fs::path dir = o.out.empty() ? fs::path("out/hydro") / case_name(s.S, s.Gamma) : fs::path(o.out);
   // The payload layout is part of the kind: "/2" added the per-sample horizontal r.m.s.
   // series, "/3" the dominant lateral mode per sample.
-  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/3";
+  // "/4": the payload carries the step count at the start of sampling and the diagnostic
+  // counters, so that a resumed run's manifest equals an uninterrupted run's
+  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/4";
+  std::uint64_t steps_at_sampling = 0;
   const std::string fingerprint = nlohmann::json(o).dump();
 
   Solver solver(p);
@@ -120,14 +123,27 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     st.stress_time = r.get<double>();
     cycles_done = r.get<std::int64_t>();
     wall_before = r.get<double>();
+    steps_at_sampling = r.get<std::uint64_t>();
+    hy::Diagnostics dg;  // the counters the manifest reports
+    dg.max_abs_mass_correction = r.get<double>();
+    dg.last_mass_correction = r.get<double>();
+    dg.negative_T = r.get<hy::Event>();
+    dg.density_floor = r.get<hy::Event>();
     for (auto& v : lateral) v = r.get_vector<double>();
     rec.load(r);
-    solver.restore(st);
+    // the state is checked as strictly as a new one, and its clock against its cycle
+    restore_checked(dir, st.time, static_cast<double>(cycles_done) / s.frequency,
+                    [&] { solver.restore(st); });
+    auto& d = solver.engine().diagnostics();
+    d.max_abs_mass_correction = dg.max_abs_mass_correction;
+    d.last_mass_correction = dg.last_mass_correction;
+    d.negative_T = dg.negative_T;
+    d.density_floor = dg.density_floor;
   } else {
     fs::create_directories(dir);
     write_json(dir / "run.json", nlohmann::json(o));
   }
-  auto write_checkpoint = [&] {
+  auto checkpoint_payload = [&] {
     shaken::io::BinaryWriter w;
     const auto& st = solver.state();
     for (const auto& f : st.fields) w.put(std::vector<double>(f.begin(), f.end()));
@@ -140,13 +156,29 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     w.put(st.stress_time);
     w.put(cycles_done);
     w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    w.put(steps_at_sampling);
+    const auto& d = solver.diagnostics();
+    w.put(d.max_abs_mass_correction);
+    w.put(d.last_mass_correction);
+    w.put(d.negative_T);
+    w.put(d.density_floor);
     for (const auto& v : lateral) w.put(v);
     rec.save(w);
-    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
+    return w.take();
   };
+  auto write_checkpoint = [&](std::string payload) {
+    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, std::move(payload)});
+  };
+  // The state at the last cycle end, kept in memory: a stop signal in the middle of a long
+  // cycle, or a stall, writes it (resume.hpp).
+  LastGood last_good(o.resume.empty() ? -1 : cycles_done);
+  StopGrace grace;  // a signal waits for the cycle's end at most StopGrace::seconds
   auto advance = [&](double t) {
     try {
-      solver.advance_to(t);
+      if (!solver.advance_to(t, [&] { return grace.expired(); }))
+        throw Interrupted(Interrupted::MidCycle{}, last_good.write(write_checkpoint, dir));
+    } catch (const shaken::Stalled& e) {
+      throw shaken::Stalled(std::string(e.what()) + "; " + last_good.write(write_checkpoint, dir));
     } catch (const hy::SolverFault& e) {
       // The one known cause on a grid finer than the paper's 0.25, the production 0.125 among
       // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that
@@ -167,7 +199,6 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   std::size_t next_sample = rec.zmax().size();
   Progress bar("hydro " + case_name(s.S, s.Gamma), static_cast<double>(total), show_progress);
   auto last_checkpoint = std::chrono::steady_clock::now();
-  std::uint64_t steps_at_sampling = 0;
   for (std::int64_t c = cycles_done + 1; c <= total; ++c) {
     const double t_end = static_cast<double>(c) / s.frequency;
     for (; next_sample < n_samples && o.protocol.sample_time(next_sample, s.frequency) <= t_end; ++next_sample) {
@@ -204,9 +235,12 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
     const bool stop = stop_requested();
     if (stop || (c < total && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
                                   o.checkpoint_seconds)) {
-      write_checkpoint();
+      write_checkpoint(checkpoint_payload());
+      last_good.written(c);
       last_checkpoint = std::chrono::steady_clock::now();
       if (stop) throw Interrupted(dir.string());
+    } else if (c < total) {
+      last_good.keep(c, checkpoint_payload());
     }
   }
   bar.finish();
@@ -275,10 +309,14 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   std::error_code ec;
   fs::remove(checkpoint_path(dir), ec);
   if (show_progress)
-    std::fprintf(stderr, "shake hydro: %s: %llu steps, z_max = %.2f +- %.2f, stress/weight = %.4f, %.0f s -> %s\n",
+    std::fprintf(stderr,
+                 "shake hydro: %s: %llu steps, z_max = %.2f +- %.2f, stress/weight = %.4f, %.0f s "
+                 "(%.3g cell updates/s) -> %s\n",
                  case_name(s.S, s.Gamma).c_str(), static_cast<unsigned long long>(solver.steps()),
                  m["summary"]["zmax_mean"].get<double>(), m["summary"]["zmax_std"].get<double>(),
                  m["checks"]["stress_balance_over_weight"].get<double>(), m["wall_time_s"].get<double>(),
+                 static_cast<double>(solver.steps()) * static_cast<double>(grid.size()) /
+                     std::max(1e-9, m["wall_time_s"].get<double>()),
                  dir.c_str());
   return m;
 }

@@ -2,38 +2,84 @@
 //   shake md        one MD point          shake hydro      one continuum point
 //   shake sweep     continuum Γ sweep     shake reproduce  everything the paper shows
 // Every run writes its own folder (manifest.json + CSV tables); see output.hpp.
+//
+// Exit status: 0 done (also --help, --version); 2 a bad parameter or command line (the
+// message names the option and its allowed range); 3 a file problem (output folder, run.json,
+// checkpoint); 4 the figure script failed (reproduce); 5 a run stopped by its watchdog (its
+// clock no longer advanced; the message names the cause; core/stall.hpp); 130 stopped by SIGINT/SIGTERM with a
+// checkpoint written; 1 anything else, which is a bug or a fault of the run itself.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <string>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 #include <shaken/core/error.hpp>
+#include <shaken/core/stall.hpp>
 #include <shaken/io/atomic_file.hpp>
+#include <shaken/version.hpp>
 
 #include "cli.hpp"
+#include "output.hpp"
 #include "resume.hpp"
 #include "runs.hpp"
 
+namespace {
+
+/// The folder a point runs in (as run_md_impl / run_hydro_impl derive it), made ready up
+/// front (output.hpp) and written into `given.out` so that the run uses exactly it.
+template <class Options>
+void prepare_point(Options& given, const Options& resolved, const char* method) {
+  if (given.resume.empty() && given.out.empty()) {
+    const shaken::Shaking s = resolved.shaking();
+    given.out = (std::filesystem::path("out") / method / shake::case_name(s.S, s.Gamma)).string();
+  }
+  shake::prepare_run_folder(given.resume.empty() ? given.out : given.resume, !given.resume.empty());
+}
+
+int run(shake::CommandLine& cl) {
+  if (*cl.md_cmd) {
+    const shake::MdOptions o = shake::resolve_md_options(cl.md);  // resume.hpp
+    shake::check_limits(o);                                         // options.hpp
+    prepare_point(cl.md, o, "md");
+    shake::run_md(cl.md);
+  } else if (*cl.hy_cmd) {
+    const shake::HydroOptions o = shake::resolve_hydro_options(cl.hy);
+    shake::check_limits(o);
+    prepare_point(cl.hy, o, "hydro");
+    shake::run_hydro(cl.hy);
+  } else if (*cl.sw_cmd) {
+    shake::run_sweep(cl.sw);  // checks and prepares every point before running any
+  } else if (*cl.rp_cmd) {
+    return shake::run_reproduce(cl.rp);
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // first of all: a stop signal during the set-up is then seen by the run's first poll
+  shake::install_stop_handlers();
   shake::CommandLine cl;  // the app and its options (cli.hpp)
+  cl.app.set_version_flag("--version", std::string("shake (shaken) ") + shaken::version_string +
+                                           ", git " + shake::git_revision());
   try {
     cl.app.parse(argc, argv);
+    cl.finish();  // flags applied, contradicting or ignored options refused
   } catch (const CLI::ParseError& e) {
-    return cl.app.exit(e);  // prints the message; non-zero for errors, zero for --help
+    // prints the message; 0 for --help and --version. Every other parse error (unknown
+    // option, malformed number, missing subcommand) is a bad parameter: exit 2.
+    return cl.app.exit(e) == 0 ? 0 : 2;
+  } catch (const shaken::InvalidParameter& e) {  // strict integers (cli.hpp), conflicts
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   }
   try {
-    if (*cl.md_cmd) {
-      shake::run_md(cl.md);
-    } else if (*cl.hy_cmd) {
-      shake::refuse_reference_only_options(cl.hy_cmd, cl.hy);
-      shake::run_hydro(cl.hy);
-    } else if (*cl.sw_cmd) {
-      shake::refuse_reference_only_options(cl.sw_cmd, cl.sw.point);
-      shake::run_sweep(cl.sw);
-    } else if (*cl.rp_cmd) {
-      if (cl.full) cl.rp.quick = false;
-      return shake::run_reproduce(cl.rp);
-    }
+    return run(cl);
   } catch (const shake::Interrupted& e) {
     std::fprintf(stderr, "shake: %s\n", e.what());
     return 130;
@@ -43,9 +89,14 @@ int main(int argc, char** argv) {
   } catch (const shaken::io::IoError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 3;
+  } catch (const shaken::Stalled& e) {  // the engines' watchdogs (core/stall.hpp)
+    std::fprintf(stderr, "shake: stopped by the watchdog: %s\n", e.what());
+    return 5;
+  } catch (const std::filesystem::filesystem_error& e) {  // a file problem all the same
+    std::fprintf(stderr, "shake: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shake: error: %s\n", e.what());
     return 1;
   }
-  return 0;
 }

@@ -10,7 +10,7 @@ nlohmann::json run_md_dim<3>(const MdOptions& o, bool show_progress) {
   if (o.restitution == "elastic")
     return run_md_impl<3, md::restitution::Elastic, md::queue::Calendar>(o, {}, show_progress);
   if (o.restitution == "constant")
-    return run_md_impl<3, md::restitution::Constant, md::queue::Calendar>(o, {o.e}, show_progress);
+    return run_md_impl<3, md::restitution::Constant, md::queue::Calendar>(o, {o.e, o.collapse_speed}, show_progress);
   const md::restitution::VelocityDependent law{o.e, 1.0};
   if (o.queue == "heap")
     return run_md_impl<3, md::restitution::VelocityDependent, md::queue::BinaryHeap>(o, law, show_progress);

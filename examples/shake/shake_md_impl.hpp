@@ -106,14 +106,16 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     impulse_at_sampling[1] = r.get<double>();
     for (auto& v : lateral) v = r.get_vector<double>();
     rec.load(r);
-    sim.emplace(p, std::move(st));
+    // the state is checked as strictly as a new one, and its clock against its cycle
+    restore_checked(dir, st.time, static_cast<double>(cycles_done) / s.frequency,
+                    [&] { sim.emplace(p, std::move(st)); });
   } else {
     sim.emplace(p);
     fs::create_directories(dir);
     write_json(dir / "run.json", nlohmann::json(o));
   }
 
-  auto write_checkpoint = [&] {
+  auto checkpoint_payload = [&] {
     shaken::io::BinaryWriter w;
     const auto st = sim->state();
     w.put(st.time);
@@ -137,7 +139,10 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     w.put(impulse_at_sampling[1]);
     for (const auto& v : lateral) w.put(v);
     rec.save(w);
-    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, w.take()});
+    return w.take();
+  };
+  auto write_checkpoint = [&](std::string payload) {
+    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, std::move(payload)});
   };
 
   // --- sampling
@@ -203,8 +208,18 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
       throw std::runtime_error(buf);
     }
   };
+  // The state of the last cycle end that a checkpoint can be taken at (a synchronisation),
+  // kept in memory: a stop signal in the middle of a long cycle, or a stall, writes it.
+  LastGood last_good(o.resume.empty() ? -1 : cycles_done);
+  StopGrace grace;  // a signal waits for the cycle's end at most StopGrace::seconds
   for (std::int64_t c = cycles_done + 1; c <= total; ++c) {
-    sim->run_until(static_cast<double>(c) * sim->period());
+    try {
+      if (sim->run_until(static_cast<double>(c) * sim->period(), [&] { return grace.expired(); }) ==
+          md::RunEnd::stopped)
+        throw Interrupted(Interrupted::MidCycle{}, last_good.write(write_checkpoint, dir));
+    } catch (const shaken::Stalled& e) {
+      throw shaken::Stalled(std::string(e.what()) + "; " + last_good.write(write_checkpoint, dir));
+    }
     cycles_done = c;
     if (c == o.protocol.transient) {
       impulse_at_sampling[0] = sim->diagnostics().plate_impulse;
@@ -214,12 +229,16 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     bar.update(static_cast<double>(c));
     // Checkpoints only right after a synchronisation (c a multiple of sync_every).
     const bool stop = stop_requested();
-    if (c % sync_every == 0 && c < total &&
-        (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
-                     o.checkpoint_seconds)) {
-      write_checkpoint();
-      last_checkpoint = std::chrono::steady_clock::now();
-      if (stop) throw Interrupted(dir.string());
+    if (c % sync_every == 0 && c < total) {
+      if (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
+                      o.checkpoint_seconds) {
+        write_checkpoint(checkpoint_payload());
+        last_good.written(c);
+        last_checkpoint = std::chrono::steady_clock::now();
+        if (stop) throw Interrupted(dir.string());
+      } else {
+        last_good.keep(c, checkpoint_payload());
+      }
     }
   }
   bar.finish();
@@ -277,6 +296,7 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   m["e"] = o.e;
   m["restitution"] = o.restitution;
   m["queue"] = o.queue;
+  m["collapse_speed"] = o.restitution == "constant" ? nlohmann::json(o.collapse_speed) : nlohmann::json();
   m["seed"] = o.seed;
   m["sync_every_cycles"] = sync_every;
   m["events"] = {{"pair", cnt.pair}, {"plate", cnt.plate}, {"ceiling", cnt.ceiling},
@@ -312,10 +332,14 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
   std::error_code ec;
   fs::remove(checkpoint_path(dir), ec);  // the run is complete
   if (show_progress)
-    std::fprintf(stderr, "shake md: %s: %llu collisions, z_max = %.2f +- %.2f, plate force/weight = %.4f, %.0f s -> %s\n",
+    std::fprintf(stderr,
+                 "shake md: %s: %llu collisions, z_max = %.2f +- %.2f, plate force/weight = %.4f, %.0f s "
+                 "(%.3g collisions/s) -> %s\n",
                  case_name(s.S, s.Gamma).c_str(), static_cast<unsigned long long>(cnt.collisions()),
                  m["summary"]["zmax_mean"].get<double>(), m["summary"]["zmax_std"].get<double>(), force_ratio,
-                 m["wall_time_s"].get<double>(), dir.c_str());
+                 m["wall_time_s"].get<double>(),
+                 static_cast<double>(cnt.collisions()) / std::max(1e-9, m["wall_time_s"].get<double>()),
+                 dir.c_str());
   return m;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <shaken/analysis/compare.hpp>
@@ -16,94 +17,103 @@
 #include <shaken/io/csv.hpp>
 
 #include "output.hpp"
+#include "resume.hpp"
 #include "runs.hpp"
 
 namespace fs = std::filesystem;
 
 namespace shake {
 
+// Exact names: the shortest text that reads back as the same double (%g merged 5.680001
+// with 5.68, so that two sweep points shared one folder and its temporaries).
 std::string case_name(double S, double Gamma) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "S%g_G%g", S, Gamma);
-  return buf;
+  return "S" + shaken::InvalidParameter::format(S) + "_G" + shaken::InvalidParameter::format(Gamma);
 }
 
 namespace {
 
-struct Task {
-  std::string label;
-  double cost;  ///< estimated relative cost, for longest-first ordering
-  std::function<nlohmann::json()> run;
-};
-
-/// Runs tasks on `jobs` threads, longest first; a failed task is reported and the others
-/// go on. Returns the manifests (null for failed tasks) in the order given.
-std::vector<nlohmann::json> run_tasks(std::vector<Task> tasks, int jobs) {
-  std::vector<std::size_t> order(tasks.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](auto a, auto b) { return tasks[a].cost > tasks[b].cost; });
-  std::vector<nlohmann::json> results(tasks.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex print;
-  std::vector<std::string> failures;
-  auto worker = [&] {
-    for (std::size_t n; (n = next.fetch_add(1)) < order.size();) {
-      const Task& t = tasks[order[n]];
-      {
-        std::lock_guard lock(print);
-        std::fprintf(stderr, "shake: start %s\n", t.label.c_str());
-      }
-      try {
-        results[order[n]] = t.run();
-        std::lock_guard lock(print);
-        std::fprintf(stderr, "shake: done  %s (%zu/%zu, %.0f s)\n", t.label.c_str(), ++done, tasks.size(),
-                     results[order[n]].value("wall_time_s", 0.0));
-      } catch (const std::exception& e) {
-        std::lock_guard lock(print);
-        ++done;
-        failures.push_back(t.label + ": " + e.what());
-        std::fprintf(stderr, "shake: FAILED %s: %s\n", t.label.c_str(), e.what());
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < std::max(1, jobs); ++i) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
-  if (!failures.empty()) {
-    std::string all;
-    for (auto& f : failures) all += "\n  " + f;
-    throw std::runtime_error(std::to_string(failures.size()) + " run(s) failed:" + all);
-  }
-  return results;
-}
+std::string gamma_folder(double G) { return "G" + shaken::InvalidParameter::format(G); }
 
 double hydro_cost(const shaken::Shaking& s, const Protocol& p) {
   return (p.transient + p.sampled) / s.frequency;  // time units to integrate
 }
 
+/// A point of a sweep: options checked (resume.hpp, options.hpp) and its task.
+Task sweep_task(const HydroOptions& h) {
+  const HydroOptions r = resolve_hydro_options(h);
+  check_limits(r);
+  return {"hydro " + case_name(*r.S, *r.Gamma), hydro_cost(r.shaking(), r.protocol),
+          [h] { return run_hydro(h, false); }};
+}
+
+/// `sweep --resume DIR`: the sweep recorded in DIR/sweep.json, point by point: a finished
+/// point (manifest, no checkpoint) is kept, one with a checkpoint is resumed in its own
+/// folder, one that never reached a checkpoint (nothing or only run.json) is run afresh.
+std::vector<Task> sweep_resume_tasks(const SweepOptions& given) {
+  const fs::path base = given.point.resume;
+  HydroOptions point;
+  std::vector<double> gammas;
+  try {
+    const auto j = nlohmann::json::parse(shaken::io::read_file(base / "sweep.json"));
+    point = j.at("point").get<HydroOptions>();
+    gammas = j.at("Gammas").get<std::vector<double>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw shaken::io::IoError("shaken: malformed " + (base / "sweep.json").string() + ": " + e.what());
+  }
+  point.threads = given.point.threads;
+  point.checkpoint_seconds = given.point.checkpoint_seconds;
+  std::vector<Task> tasks;
+  for (double G : gammas) {
+    const fs::path dir = base / gamma_folder(G);
+    HydroOptions h = point;
+    h.Gamma = G;
+    h.out = dir.string();
+    if (fs::exists(dir / "checkpoint.bin")) {
+      HydroOptions g;
+      g.resume = dir.string();
+      g.threads = point.threads;
+      g.checkpoint_seconds = point.checkpoint_seconds;
+      tasks.push_back(sweep_task(g));
+      prepare_run_folder(dir, true);
+    } else if (fs::exists(dir / "manifest.json")) {
+      std::fprintf(stderr, "shake: kept  hydro %s (complete in %s)\n", case_name(*h.S, G).c_str(),
+                   dir.c_str());
+    } else {
+      tasks.push_back(sweep_task(h));
+      std::error_code ec;
+      fs::remove(dir / "run.json", ec);  // a start killed before its first checkpoint
+      shaken::io::remove_stale_temporaries(dir);
+      prepare_run_folder(dir, false);
+    }
+  }
+  return tasks;
+}
+
 }  // namespace
 
 std::vector<nlohmann::json> run_sweep(const SweepOptions& o) {
+  if (!o.point.resume.empty()) return run_tasks(sweep_resume_tasks(o), o.jobs, o.point.resume);
   if (o.gammas.empty()) throw shaken::InvalidParameter("Gammas", "(none)", "at least one value");
+  if (!o.point.S) throw shaken::InvalidParameter("S", "(missing)", "a sweep needs --S");
+  const fs::path base = o.point.out.empty()
+                            ? fs::path("out/sweep") / ("S" + shaken::InvalidParameter::format(*o.point.S))
+                            : fs::path(o.point.out);
   std::vector<Task> tasks;
+  std::vector<std::string> dirs;
   for (double G : o.gammas) {
     HydroOptions h = o.point;
     h.Gamma = G;
     h.fstar.reset();
-    if (!h.S) throw shaken::InvalidParameter("S", "(missing)", "a sweep needs --S");
-    const shaken::Shaking s = h.shaking();  // validates
-    // "S%g" as sweep_dir below: int(S) was undefined for S >= 2^31 and merged S = 8.2 and 8.7
-    char sn[40];
-    std::snprintf(sn, sizeof sn, "S%g", *h.S);
-    const std::string base = o.point.out.empty() ? "out/sweep/" + std::string(sn) : o.point.out;
-    char g[32];
-    std::snprintf(g, sizeof g, "G%g", G);
-    h.out = (fs::path(base) / g).string();
-    tasks.push_back({"hydro " + case_name(*h.S, G), hydro_cost(s, protocol_of(h)),
-                     [h] { return run_hydro(h, false); }});
+    h.out = (base / gamma_folder(G)).string();
+    if (std::find(dirs.begin(), dirs.end(), h.out) != dirs.end())
+      throw shaken::InvalidParameter("Gammas", shaken::InvalidParameter::format(G),
+                                     "distinct values (this one is given twice)");
+    tasks.push_back(sweep_task(h));  // every point checked before any folder is made
+    dirs.push_back(h.out);
   }
-  return run_tasks(std::move(tasks), o.jobs);
+  for (const auto& d : dirs) prepare_run_folder(d, false);
+  write_json(base / "sweep.json", {{"point", nlohmann::json(o.point)}, {"Gammas", o.gammas}});
+  return run_tasks(std::move(tasks), o.jobs, base.string());
 }
 
 namespace {
@@ -113,10 +123,7 @@ const double sweep_gammas[] = {2.84, 4.0, 5.68, 8.0, 11.3, 12.9, 14.2, 15.5, 17.
                                20.0, 24.0, 28.3, 35.0, 42.0, 49.0, 56.5};
 
 fs::path sweep_dir(const fs::path& root, double S, double G) {
-  char s[32], g[32];
-  std::snprintf(s, sizeof s, "S%g", S);
-  std::snprintf(g, sizeof g, "G%g", G);
-  return root / "sweep" / s / g;
+  return root / "sweep" / ("S" + shaken::InvalidParameter::format(S)) / gamma_folder(G);
 }
 
 struct CaseResult {
@@ -150,7 +157,7 @@ std::string fmt(double v, const char* f = "%.3f") {
 
 int run_reproduce(const ReproduceOptions& o) {
   const fs::path root = o.out;
-  fs::create_directories(root);
+  prepare_run_folder(root, true);  // an existing folder is reused: its point folders are replaced
   const Protocol paper{};
   std::vector<Task> tasks;
   std::vector<CaseResult> cases;
@@ -170,8 +177,9 @@ int run_reproduce(const ReproduceOptions& o) {
         h.Gamma = G;
         h.quick = o.quick;
         h.out = sweep_dir(root, S, G).string();
+        // a rerun replaces the point's folder: one run's files only (docs/robustness.md)
         tasks.push_back({"hydro " + case_name(S, G), hydro_cost(h.shaking(), protocol_of(h)),
-                         [h] { return run_hydro(h, false); }});
+                         [h] { fs::remove_all(h.out); return run_hydro(h, false); }});
       }
   }
   if (o.md) {
@@ -184,12 +192,13 @@ int run_reproduce(const ReproduceOptions& o) {
       m.out = (root / "md" / case_name(c.S, c.Gamma)).string();
       // MD cost grows with the simulated time; weight it above the continuum's.
       tasks.push_back({"md " + case_name(c.S, c.Gamma), 4.0 * hydro_cost(m.shaking(), protocol_of(m)),
-                       [m] { return run_md(m, false); }});
+                       [m] { fs::remove_all(m.out); return run_md(m, false); }});
     }
   }
   const auto start = std::chrono::steady_clock::now();
   if (o.analyse_only) tasks.clear();
-  run_tasks(std::move(tasks), o.jobs);
+  run_tasks(std::move(tasks), o.jobs,
+            "<point folder> in " + root.string() + " with shake md/hydro (a rerun of reproduce starts afresh)");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Link the paper cases' continuum folders as hydro/<case>.

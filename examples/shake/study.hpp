@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,15 +17,29 @@
 
 namespace shake {
 
+/// Limits of the protocol (docs/robustness.md). The samples are capped because every sample
+/// is kept (z_max series, lateral series) and the z_max spectrum costs O(samples^2 / phases):
+/// 10^6 samples take minutes, the paper's protocol has 800.
+inline constexpr int max_transient_cycles = 10'000'000;
+inline constexpr int max_sampled_cycles = 10'000'000;
+inline constexpr int max_phases = 1000;
+inline constexpr std::int64_t max_samples = 1'000'000;
+
 struct Protocol {
   int transient = 150;  ///< cycles before sampling starts
   int sampled = 100;    ///< sampled cycles
   int phases = 8;       ///< samples per cycle, at f t mod 1 = p / phases
 
   void validate() const {
-    shaken::require_range("transient", transient, 0, 1e7, shaken::Bounds::closed);
-    shaken::require_range("cycles", sampled, 1, 1e7, shaken::Bounds::closed);
-    shaken::require_range("phases", phases, 1, 1000, shaken::Bounds::closed);
+    shaken::require_range("transient", transient, 0, max_transient_cycles, shaken::Bounds::closed);
+    shaken::require_range("cycles", sampled, 1, max_sampled_cycles, shaken::Bounds::closed);
+    shaken::require_range("phases", phases, 1, max_phases, shaken::Bounds::closed);
+    if (static_cast<std::int64_t>(sampled) * phases > max_samples)
+      throw shaken::InvalidParameter(
+          "cycles", std::to_string(sampled),
+          "[1, " + std::to_string(max_samples / phases) + "] with --phases " +
+              std::to_string(phases) + " (cycles x phases <= " + std::to_string(max_samples) +
+              " samples)");
   }
   std::size_t samples() const noexcept { return static_cast<std::size_t>(sampled) * phases; }
   /// Time of sample j: t_j = (transient + j / phases) / f.

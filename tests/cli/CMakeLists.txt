@@ -52,13 +52,14 @@ shaken_cli_case(2 "invalid parameter ut-dissipation = 0.03: allowed only with --
 shaken_cli_case(2 "invalid parameter ut-dissipation = 0.3: allowed \\[0, 0.25\\]" hydro --S 8 --Gamma 5 --ut-dissipation 0.3 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter t-sensor-dissipation = 0.25: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --t-sensor-dissipation 0.25 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter conservative-smoothing = 0: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --conservative-smoothing 0 --out ${_tmp}/a)
-# The command line itself: unknown options, malformed numbers, missing subcommand (CLI11: exit 1xx)
-shaken_cli_case(109 "The following argument was not expected: --frobnicate" md --S 8 --Gamma 5 --frobnicate)
-shaken_cli_case(104 "Could not convert: --Gamma = abc" md --S 8 --Gamma abc)
-shaken_cli_case(106 "A subcommand is required|subcommand is required")
-shaken_cli_case(106 "A subcommand is required" fly)
+# The command line itself: unknown options, malformed numbers, missing subcommand (CLI11's
+# message; exit 2 like every bad parameter, CLI11's own codes were 104-109)
+shaken_cli_case(2 "The following argument was not expected: --frobnicate" md --S 8 --Gamma 5 --frobnicate)
+shaken_cli_case(2 "Could not convert: --Gamma = abc" md --S 8 --Gamma abc)
+shaken_cli_case(2 "A subcommand is required|subcommand is required")
+shaken_cli_case(2 "A subcommand is required" fly)
 # Resuming from a folder that holds no run: exit 3 (input/output), naming the folder
-shaken_cli_case(3 "cannot open .*nonexistent_run" md --S 8 --Gamma 5 --resume ${_tmp}/nonexistent_run)
+shaken_cli_case(3 "cannot open .*nonexistent_run" md --resume ${_tmp}/nonexistent_run)
 # Resuming a folder of the other method, and a corrupt checkpoint (written by the setup below)
 file(MAKE_DIRECTORY ${_tmp}/hydro_run)
 file(WRITE ${_tmp}/hydro_run/run.json "{\"method\": \"hydro\"}")
@@ -120,9 +121,96 @@ set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERT
 # 3 cycles). 6.5 s in the test build; label validation, so that it stays out of the
 # sanitizer stage (about 50x slower).
 add_test(NAME "cli/a continuum fault names its cause, the checkpoint and the remedy"
-         COMMAND ${_expect} 1 "continuum fault: .*column mass .* left \\[M/2, 2M\\].*last good checkpoint: .*needs --dissipation-at-walls 1"
+         COMMAND sh -c "rm -rf \"$1\" && shift && exec \"$@\"" sh ${_tmp}/fault ${_expect} 1 "continuum fault: .*column mass .* left \\[M/2, 2M\\].*last good checkpoint: .*needs --dissipation-at-walls 1"
                  $<TARGET_FILE:shake> hydro --S 50 --Gamma 2.84 --dz 0.125 --transient 2 --cycles 1
                  --dissipation-at-walls 0 --t-sensor-dissipation 0 --conservative-smoothing 0
                  --out ${_tmp}/fault)
 set_tests_properties("cli/a continuum fault names its cause, the checkpoint and the remedy"
                      PROPERTIES LABELS "cli;validation" TIMEOUT 300)
+
+# --- Issue 26 (docs/robustness.md, "Classes of issue 26"). Runs that the old code started are
+# kept tiny (a 4 x 4 MD box, a 20-sigma column, one transient and one sampled cycle).
+set(_md_small --S 8 --Gamma 5 --Lx 4 --Ly 4 --transient 1 --cycles 1)
+set(_hy_small --S 8 --Gamma 5 --Lz 20 --dz 0.25 --transient 1 --cycles 1)
+# (2) count options validated with their range: --jobs 100000 aborted (std::thread failure ->
+# terminate), --jobs -1 and NaN/negative --checkpoint-seconds were taken silently
+shaken_cli_case(2 "invalid parameter jobs = 100000: allowed \\[1, 1024\\]" sweep ${_hy_small} --Gammas 5 --jobs 100000 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter jobs = -1: allowed \\[1, 1024\\]" reproduce --jobs -1 --no-md --no-hydro --no-sweeps --no-figures --out ${_tmp}/rp)
+shaken_cli_case(2 "invalid parameter checkpoint-seconds = nan: allowed \\[0, 1e\\+09\\]" md ${_md_small} --checkpoint-seconds nan --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter checkpoint-seconds = -1: allowed \\[0, 1e\\+09\\]" hydro ${_hy_small} --checkpoint-seconds -1 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter threads = 2: allowed 1 with --grid-dim 1" hydro ${_hy_small} --threads 2 --out ${_tmp}/a)
+shaken_add_tests(cli_tests LABEL cli SOURCES test_tasks.cpp)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/shake)
+# (4a) integers read as decimal only: --cycles 010 ran 8 cycles (octal), 0x10 ran 16, a
+# negative or too large seed wrapped or clamped to 2^64 - 1, --eT 2 was true
+add_test(NAME "cli/--cycles 010 runs 10 sampled cycles (decimal, not octal)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/manifest.sh $<TARGET_FILE:shake> ${_tmp}/octal
+                 "\"sampled_cycles\": 10,?$" md --S 8 --Gamma 5 --Lx 4 --Ly 4 --transient 1 --cycles 010)
+set_tests_properties("cli/--cycles 010 runs 10 sampled cycles (decimal, not octal)" PROPERTIES
+                     LABELS cli TIMEOUT 120 PASS_REGULAR_EXPRESSION "manifest: ok")
+shaken_cli_case(2 "invalid parameter cycles = 0x10: allowed a decimal integer in \\[1, 10000000\\]" md --S 8 --Gamma 5 --Lx 4 --Ly 4 --transient 1 --cycles 0x10 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter transient = 1e3: allowed a decimal integer in \\[0, 10000000\\]" hydro --S 8 --Gamma 5 --Lz 20 --dz 0.25 --transient 1e3 --cycles 1 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter seed = -1: allowed \\[0, 18446744073709551615\\]" md ${_md_small} --seed -1 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter seed = 18446744073709551616: allowed \\[0, 18446744073709551615\\]" md ${_md_small} --seed 18446744073709551616 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter eT = 2: allowed 1 or 0" hydro ${_hy_small} --eT 2 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter cycles = 200000: allowed \\[1, 125000\\] with --phases 8" md --S 8 --Gamma 5 --Lx 4 --Ly 4 --transient 1 --cycles 200000 --out ${_tmp}/a)
+# (4b) options that contradict each other or would be ignored: refused naming both
+shaken_cli_case(2 "invalid parameter S = 8: allowed only without --resume" md --resume ${_tmp}/nonexistent_run --S 8)
+shaken_cli_case(2 "invalid parameter cycles = 5: allowed only without --quick" md --S 8 --Gamma 5 --Lx 4 --Ly 4 --quick --cycles 5 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter quick = true: allowed only without --full" reproduce --quick --full --no-md --no-hydro --no-sweeps --no-figures --out ${_tmp}/rp)
+shaken_cli_case(2 "invalid parameter e = 0.5: allowed only 1 with --restitution elastic" md ${_md_small} --restitution elastic --e 0.5 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter queue = heap: allowed only calendar with --restitution constant" md ${_md_small} --restitution constant --queue heap --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter Gamma = 5: allowed only without --Gammas" sweep ${_hy_small} --Gammas 6 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter Gammas = 6: allowed distinct values" sweep --S 8 --Lz 20 --dz 0.25 --transient 1 --cycles 1 --Gammas 6 6 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter dx = 1: allowed only with --grid-dim 2 or 3" hydro ${_hy_small} --dx 1 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter Ly = 5: allowed only with --dim 3" md --S 8 --Gamma 5 --dim 2 --Lx 4 --Ly 5 --transient 1 --cycles 1 --out ${_tmp}/a)
+# (4c) values that passed the checks and then failed deep inside, refused up front naming
+# the user's option: 0 collisions (Gamma 1e300), std::bad_alloc or "vector larger than
+# max_size()" (exit 1), internal names height, N, dx[0]
+shaken_cli_case(2 "invalid parameter Gamma = 1e\\+300: allowed \\[0.0001, 10000\\]" md --S 8 --Gamma 1e300 --Lx 4 --Ly 4 --transient 1 --cycles 1 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter S = 1e\\+308: allowed \\[0.0001, 10000\\]" md --S 1e308 --Gamma 5 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter H = 1e\\+09: allowed a depth giving at most 1e\\+07 particles" md --S 8 --Gamma 5 --H 1e9 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter H = 1e-09: allowed a depth giving at least one particle" md ${_md_small} --H 1e-9 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter Lx\\*Ly\\*ceiling = 1.6e\\+13: allowed \\(0, 1e\\+08\\]" md ${_md_small} --ceiling 1e12 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter bin = 1e-12: allowed \\[0.00256, inf\\) with --ceiling 320 and --phases 8" md ${_md_small} --bin 1e-12 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter ceiling = 5: allowed \\[12.65, inf\\): the poured layer" md ${_md_small} --ceiling 5 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter dz = 1e-09: allowed \\[3.2e-05, inf\\) with --Lz 320" hydro --S 8 --Gamma 5 --dz 1e-9 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter dz = 0.125: allowed \\[1e\\+05, inf\\) with --Lz 1e\\+12" hydro --S 8 --Gamma 5 --Lz 1e12 --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter dx = 3: allowed a divisor of --Lx 22" hydro --S 8 --Gamma 5 --grid-dim 2 --dx 3 --Lz 20 --dz 0.25 --out ${_tmp}/a)
+# (4d) output folder problems: exit 3 with a message (filesystem_error, exit 1, before)
+file(WRITE ${_tmp}/a_file "not a folder\n")
+shaken_cli_case(3 "output folder .*a_file exists and is not a folder" md ${_md_small} --out ${_tmp}/a_file)
+shaken_cli_case(3 "cannot create output folder .*a_file/sub: Not a directory" md ${_md_small} --out ${_tmp}/a_file/sub)
+# /sys refuses new entries also to root (a chmod'ed folder would not stop root)
+shaken_cli_case(3 "cannot create output folder /sys/kernel/shake_run" md ${_md_small} --out /sys/kernel/shake_run)
+string(REPEAT "x" 300 _long)
+shaken_cli_case(3 "the name x+\\.\\.\\. has 300 bytes, at most 255" md ${_md_small} --out ${_tmp}/${_long})
+add_test(NAME "cli/a fresh run into a used folder is refused and leaves it as it was"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun.sh $<TARGET_FILE:shake> ${_tmp}/rerun md ${_md_small})
+set_tests_properties("cli/a fresh run into a used folder is refused and leaves it as it was"
+                     PROPERTIES LABELS cli TIMEOUT 120 PASS_REGULAR_EXPRESSION "rerun: refused")
+# (7) temporaries of killed writers are removed when the run is resumed
+add_test(NAME "cli/stale checkpoint temporaries of dead writers are removed on resume"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stale_tmp.sh $<TARGET_FILE:shake> ${_tmp}/stale)
+set_tests_properties("cli/stale checkpoint temporaries of dead writers are removed on resume"
+                     PROPERTIES LABELS cli TIMEOUT 300 PASS_REGULAR_EXPRESSION "stale temporaries: removed")
+# (3) sweep: exact folder names; --resume continues every point in its own folder
+add_test(NAME "cli/sweep folders are exact and sweep --resume is bit-identical"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:shake> ${_tmp}/sweep)
+set_tests_properties("cli/sweep folders are exact and sweep --resume is bit-identical"
+                     PROPERTIES LABELS cli TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep: exact names, resumed bit-identical")
+# (8) --version, and help texts that say what the options do (sweep's --out default; the
+# reproduce flags were listed as "--no-md{false}")
+add_test(NAME "cli/--version names the version and the git revision"
+         COMMAND ${_expect} 0 "^shake \\(shaken\\) [0-9]+\\.[0-9]+\\.[0-9]+, git ([0-9a-f]+(-dirty)?|unknown)$" $<TARGET_FILE:shake> --version)
+add_test(NAME "cli/sweep --help gives the sweep's --out default"
+         COMMAND ${_expect} 0 "--out TEXT +output folder, one subfolder G<Gamma> per point \\(default: out/sweep/S<S>\\)"
+                 $<TARGET_FILE:shake> sweep --help)
+add_test(NAME "cli/reproduce --help lists --no-md as a plain flag"
+         COMMAND ${_expect} 0 "--no-md +skip the MD runs" $<TARGET_FILE:shake> reproduce --help)
+set_tests_properties("cli/--version names the version and the git revision"
+                     "cli/sweep --help gives the sweep's --out default"
+                     "cli/reproduce --help lists --no-md as a plain flag" PROPERTIES LABELS cli TIMEOUT 60)

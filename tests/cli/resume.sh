@@ -1,6 +1,7 @@
 #!/bin/sh
 # resume.sh SHAKE SIGNAL WORKDIR ARGS...: a run killed by SIGNAL mid-way and resumed with
-# --resume must produce result tables bit-identical to an uninterrupted run.
+# --resume must produce result tables bit-identical to an uninterrupted run, and the same
+# manifest but for the wall time.
 set -u
 shake=$1; sig=$2; work=$3; shift 3
 rm -rf "$work"; mkdir -p "$work"
@@ -33,4 +34,16 @@ if [ -f "$work/ref/lateral_modes.csv" ]; then  # 2-D/3-D MD runs
   [ "$(wc -l < "$work/ref/lateral_modes.csv")" -gt 1 ] || { echo "lateral_modes.csv is empty"; exit 1; }
 fi
 [ ! -f "$work/cut/checkpoint.bin" ] || { echo "checkpoint left behind after completion"; exit 1; }
+# the manifests are equal but for the wall time (issue 26, item 3)
+python3 - "$work/ref/manifest.json" "$work/cut/manifest.json" <<'PY' || exit 1
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for m in (a, b):
+    m.pop("wall_time_s")
+diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+if diff:
+    for k in diff:
+        print("manifest.json differs after resume in", k, ":", a.get(k), "vs", b.get(k))
+    sys.exit(1)
+PY
 echo "resume: bit-identical tables after $sig"

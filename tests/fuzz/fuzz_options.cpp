@@ -1,9 +1,11 @@
 // libFuzzer harness: the `shake` command line and the resume manifest run.json.
 // The first byte selects the mode (byte % 3), the rest is the input:
 //   0  argv: the rest split at '\n' into the arguments after "shake", parsed by the same
-//      CLI11 app as shake (cli.hpp), then checked by the same functions as run_md / run_hydro
-//      (resolve_md_options / resolve_hydro_options in resume.hpp; sweep points as run_sweep
-//      builds them), without running anything;
+//      CLI11 app as shake (cli.hpp, with CommandLine::finish), then checked by the same
+//      functions as shake before a run (resolve_md_options / resolve_hydro_options in
+//      resume.hpp, check_limits in options.hpp; sweep points as run_sweep builds them),
+//      without running anything; an integer option given once as a decimal text must hold
+//      exactly that decimal value (CLI11 alone read "010" as 8);
 //   1  the text of DIR/run.json, read by `shake md --resume DIR` (resolve_md_options);
 //   2  the same for `shake hydro --resume DIR` (resolve_hydro_options).
 // Every input must end in a CLI11 parse error (shake: exit 1xx), shaken::InvalidParameter
@@ -13,13 +15,16 @@
 // fingerprint. Any other exception or a broken property traps.
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli.hpp"
@@ -77,6 +82,51 @@ void check_accepted(const Options& o, Resolve resolve) {
   }
 }
 
+// resolve + limits, as shake does before a run (shake_main.cpp, run_sweep)
+shake::MdOptions resolve_md(const shake::MdOptions& g) {
+  shake::MdOptions o = shake::resolve_md_options(g);
+  shake::check_limits(o);
+  return o;
+}
+shake::HydroOptions resolve_hydro(const shake::HydroOptions& g) {
+  shake::HydroOptions o = shake::resolve_hydro_options(g);
+  shake::check_limits(o);
+  return o;
+}
+
+// The decimal value of the text given for `name` if it appears exactly once as "--name V" or
+// "--name=V" with V decimal digits (optional '+'); otherwise nothing to check.
+std::optional<std::uint64_t> given_decimal(const std::vector<std::string>& args,
+                                           const std::string& name) {
+  std::optional<std::string> text;
+  int seen = 0;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == name && i + 1 < args.size()) {
+      text = args[i + 1];
+      ++seen;
+    } else if (args[i].rfind(name + "=", 0) == 0) {
+      text = args[i].substr(name.size() + 1);
+      ++seen;
+    } else if (args[i] == name) {
+      ++seen;
+    }
+  }
+  if (seen != 1 || !text) return std::nullopt;
+  std::string_view v = *text;
+  if (!v.empty() && v.front() == '+') v.remove_prefix(1);
+  std::uint64_t x = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size()) return std::nullopt;
+  return x;
+}
+
+template <class Int>
+void check_decimal(const std::vector<std::string>& args, const std::string& name, Int value) {
+  const auto want = given_decimal(args, name);
+  if (want && !std::cmp_equal(value, *want))
+    fail(name + " " + std::to_string(*want) + " was read as " + std::to_string(value));
+}
+
 void fuzz_argv(std::string_view rest) {
   std::vector<std::string> args{"shake"};
   std::size_t p = 0;
@@ -91,25 +141,42 @@ void fuzz_argv(std::string_view rest) {
   shake::CommandLine cl;
   try {
     cl.app.parse(static_cast<int>(argv.size()), argv.data());
+    cl.finish();
   } catch (const CLI::ParseError&) {
     return;
+  } catch (const shaken::InvalidParameter&) {  // strict integers, conflicting options
+    return;
   }
+  // accepted integers hold the decimal value given (one subcommand is set: its options)
+  const shake::PointOptions& po = *cl.md_cmd ? static_cast<const shake::PointOptions&>(cl.md)
+                                  : *cl.hy_cmd ? cl.hy
+                                               : cl.sw.point;
+  if (*cl.md_cmd || *cl.hy_cmd || *cl.sw_cmd) {
+    check_decimal(args, "--cycles", po.protocol.sampled);
+    check_decimal(args, "--transient", po.protocol.transient);
+    check_decimal(args, "--phases", po.protocol.phases);
+    check_decimal(args, "--seed", po.seed);
+  }
+  if (*cl.md_cmd) check_decimal(args, "--dim", cl.md.dim);
+  if (*cl.hy_cmd) check_decimal(args, "--grid-dim", cl.hy.grid_dim);
+  if (*cl.sw_cmd) check_decimal(args, "--jobs", cl.sw.jobs);
+  if (*cl.rp_cmd) check_decimal(args, "--jobs", cl.rp.jobs);
   if (*cl.md_cmd) {
     shake::MdOptions o;
     try {
-      o = shake::resolve_md_options(cl.md);
+      o = resolve_md(cl.md);
     } catch (const shaken::InvalidParameter&) {
       return;
     } catch (const shaken::io::IoError&) {
       return;
     }
-    check_accepted(o, [](const shake::MdOptions& g) { return shake::resolve_md_options(g); });
+    check_accepted(o, resolve_md);
   } else if (*cl.hy_cmd || *cl.sw_cmd) {
     std::vector<shake::HydroOptions> points;
     if (*cl.hy_cmd) {
       points.push_back(cl.hy);
     } else {  // the points of a sweep, as run_sweep builds them (first few only)
-      if (cl.sw.gammas.empty()) return;  // run_sweep: InvalidParameter
+      if (cl.sw.gammas.empty()) return;  // a sweep --resume: nothing to check here
       for (std::size_t k = 0; k < cl.sw.gammas.size() && k < 4; ++k) {
         shake::HydroOptions h = cl.sw.point;
         h.Gamma = cl.sw.gammas[k];
@@ -121,14 +188,13 @@ void fuzz_argv(std::string_view rest) {
     for (const auto& given : points) {
       shake::HydroOptions o;
       try {
-        o = shake::resolve_hydro_options(given);
+        o = resolve_hydro(given);
       } catch (const shaken::InvalidParameter&) {
         continue;
       } catch (const shaken::io::IoError&) {
         continue;
       }
-      check_accepted(o,
-                     [](const shake::HydroOptions& g) { return shake::resolve_hydro_options(g); });
+      check_accepted(o, resolve_hydro);
     }
   }
 }
@@ -164,12 +230,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz_argv(rest);
         break;
       case 1:
-        fuzz_run_json<shake::MdOptions>(
-            rest, [](const shake::MdOptions& g) { return shake::resolve_md_options(g); });
+        fuzz_run_json<shake::MdOptions>(rest, resolve_md);
         break;
       default:
-        fuzz_run_json<shake::HydroOptions>(
-            rest, [](const shake::HydroOptions& g) { return shake::resolve_hydro_options(g); });
+        fuzz_run_json<shake::HydroOptions>(rest, resolve_hydro);
         break;
     }
   } catch (const std::exception& e) {

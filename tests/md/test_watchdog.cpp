@@ -15,17 +15,25 @@ using namespace shaken::md;
 
 namespace {
 constexpr double kGuard = 1e-2;  // the guard speed `shake md` uses (--collapse-speed)
-/// A few particles with e = 0.5 on a plate at rest: they lose their energy and end in
-/// inelastic collapse on the plate (infinitely many collisions before a finite time).
+/// Constant restitution on a plate at rest in a 4σ box (one particle unless changed), with
+/// a short watchdog window so that the tests stay fast.
 template <int d>
-Params<d, restitution::Constant> collapsing_layer(double elastic_below) {
+Params<d, restitution::Constant> at_rest(restitution::Constant law) {
   Params<d, restitution::Constant> p;
   std::array<double, d - 1> b{};
   b.fill(4.0);
-  p.layer = Layer<d>::from_poured_depth(b, 30.0, 1.5);
-  p.restitution = restitution::Constant{0.5, elastic_below};
+  p.layer = Layer<d>::with_particles(b, 40.0, 1);
+  p.restitution = law;
+  p.stall = StallRule{4 * kPollEvents, 1e-6};
+  return p;
+}
+/// A few particles with e = 0.5 on a plate at rest: they lose their energy and end in
+/// inelastic collapse on the plate (infinitely many collisions before a finite time).
+template <int d>
+Params<d, restitution::Constant> collapsing_layer() {
+  auto p = at_rest<d>({0.5, 0.0});
+  p.layer = Layer<d>::from_poured_depth(p.layer.box, 30.0, 1.5);
   p.temperature = 0.5;
-  p.stall = StallRule{4 * kPollEvents, 1e-6};  // a short window: the test stays fast
   return p;
 }
 }  // namespace
@@ -40,22 +48,22 @@ TEST_CASE("constant law: the collapse guard makes slow impacts elastic, and only
                        doctest::Contains("elastic_below"), InvalidParameter);
 }
 
-TEST_CASE_TEMPLATE("inelastic collapse on the plate is stopped by the watchdog, naming it", D,
+TEST_CASE_TEMPLATE("a settling pile in collapse is stopped by the watchdog, naming particles", D,
                    SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;
-  EventDriven<d, restitution::Constant> sim(collapsing_layer<d>(0.0));
+  EventDriven<d, restitution::Constant> sim(collapsing_layer<d>());
   CHECK_THROWS_WITH_AS(sim.run_until(1e4), doctest::Contains("MD stalled"), Stalled);
   CHECK(sim.time() < 1e4);
   // the message names the colliding kinds and particles
-  EventDriven<d, restitution::Constant> again(collapsing_layer<d>(0.0));
+  EventDriven<d, restitution::Constant> again(collapsing_layer<d>());
   try {
     again.run_until(1e4);
     FAIL("no stall");
   } catch (const Stalled& e) {
     const std::string what = e.what();
     CAPTURE(what);
-    CHECK(what.find("plate") != std::string::npos);
     CHECK(what.find("particles of the next events (count): none") == std::string::npos);
+    CHECK(what.find("particles of the next events (count): ") != std::string::npos);
   }
 }
 
@@ -64,12 +72,7 @@ TEST_CASE_TEMPLATE("inelastic collapse on the plate is stopped by the watchdog, 
 /// would collide infinitely often (the bouncing ball's inelastic collapse).
 template <int d>
 EventDriven<d, restitution::Constant> bouncing_ball(double elastic_below) {
-  Params<d, restitution::Constant> p;
-  std::array<double, d - 1> b{};
-  b.fill(4.0);
-  p.layer = Layer<d>::with_particles(b, 40.0, 1);
-  p.restitution = restitution::Constant{0.9, elastic_below};
-  p.stall = StallRule{4 * kPollEvents, 1e-6};
+  const auto p = at_rest<d>({0.9, elastic_below});
   State<d> s;
   ParticleState<d> q;
   q.r.fill(2.0);
@@ -82,7 +85,10 @@ TEST_CASE_TEMPLATE("the bouncing ball: stalls without the guard, bounces for eve
                    SHAKEN_ALL_DIMS) {
   constexpr int d = D::value;
   auto bare = bouncing_ball<d>(0.0);
-  CHECK_THROWS_WITH_AS(bare.run_until(100.0), doctest::Contains("plate"), Stalled);
+  // only the ball on the plate: no pair collision, its next 64 events all its own
+  CHECK_THROWS_WITH_AS(bare.run_until(100.0), doctest::Contains("0 pair, "), Stalled);
+  auto again = bouncing_ball<d>(0.0);
+  CHECK_THROWS_WITH_AS(again.run_until(100.0), doctest::Contains("(count): 0 (64)."), Stalled);
   // stuck at the accumulation time: t₀ = √2, t* = t₀ + 2t₀e/(1 − e) = 19 t₀
   CHECK(bare.time() == doctest::Approx(19.0 * std::sqrt(2.0)).epsilon(1e-6));
   auto guarded = bouncing_ball<d>(kGuard);

@@ -16,8 +16,9 @@
 
 namespace shaken::hydro {
 
-/// §4.6: the tanh layer (seeded noise when `noise`), u_z = -0.3, T = 0.02, renormalised
-/// to the column mass.
+/// §4.6: the tanh layer (seeded noise when `noise`: ξ₁, ξ₂ per column, centred over the
+/// columns, and node factors; then a uniform factor to the column mass), u_z = -0.3,
+/// T = 0.02, renormalised to the column mass.
 struct InitialLayer {
   std::optional<bool> noise;  ///< default: on for 2-D/3-D grids, off for the 1-D column
   double uz = -0.3;

@@ -197,14 +197,36 @@ class Solver {
   const StateType& state() const noexcept { return engine_.state(); }
   /// Restore a state taken from a solver with the same parameters; the run then continues
   /// bit for bit as the original would have.
+  /// Continues from a saved state, checked as strictly as a new one (InvalidParameter
+  /// naming the first bad value): every value finite, n > 0 and the last field (T, or the
+  /// energy density of scheme M) >= 0 on every node, |time| <= kMaxTime, dt > 0.
   void restore(const StateType& s) {
+    validate_state(s, engine_.grid().size());
     watch_.restart();
-    const std::size_t N = engine_.grid().size();
+    engine_.state() = s;
+  }
+  /// The largest clock a state may hold: ulp(10^9) = 1.2e-7, still far below any step.
+  static constexpr double kMaxTime = 1e9;
+  static void validate_state(const StateType& s, std::size_t N) {
     for (const auto& f : s.fields)
       if (f.size() != N)
         throw InvalidParameter("state", std::to_string(f.size()) + " values per field",
                                std::to_string(N) + " (the grid size)");
-    engine_.state() = s;
+    const std::size_t last = s.fields.size() - 1;
+    for (std::size_t k = 0; k < s.fields.size(); ++k)
+      for (std::size_t i = 0; i < N; ++i) {
+        const double v = s.fields[k][i];
+        const bool ok = std::isfinite(v) && (k != 0 || v > 0.0) && (k != last || v >= 0.0);
+        if (!ok)
+          throw InvalidParameter("state.fields[" + std::to_string(k) + "][" + std::to_string(i) + "]",
+                                 v, k == 0 ? "(0, inf)" : (k == last ? "[0, inf)" : "finite"));
+      }
+    require_range("state.time", s.time, -kMaxTime, kMaxTime, Bounds::closed);  // t₀ < 0
+    require_range("state.dt", s.dt, 0.0, kMaxTime, Bounds::open_closed);
+    require_finite("state.mass_target", s.mass_target);
+    require_finite("state.plate_stress_integral", s.plate_stress_integral);
+    require_finite("state.ceiling_stress_integral", s.ceiling_stress_integral);
+    require_range("state.stress_time", s.stress_time, 0.0, kMaxTime, Bounds::closed);
   }
   /// Mutable access for tests and custom initial conditions (fields in the scheme's
   /// native variables, see FieldIndex).
@@ -350,18 +372,45 @@ class Solver {
     std::array<double, GridDim> u{};
     if (const auto* l = std::get_if<InitialLayer>(&prm_.initial)) {
       const bool noise = l->noise.value_or(GridDim > 1);
-      Normal normal{std::mt19937_64(prm_.seed)};
       u[GridDim - 1] = l->uz;
+      // The noise perturbs the layer laterally, not its mean depth (docs/hydro.md, "A noised
+      // start that failed"): ξ₁, ξ₂ are drawn per column as before (per column: ξ₁, ξ₂,
+      // then its node factors) and centred over the columns, and the residue (the node
+      // factors' mean 0.995, the plate cutting off low z_bot) is removed by a uniform factor
+      // before the §4.4 renormalisation, which then corrects round-off only. That
+      // renormalisation puts a deficit on the ν ≈ 0.33 nodes, one or two per edge: it
+      // pushed them past close packing (or below 0) for the uncentred ξ's O(10 %) deficits.
+      std::vector<double> xi1(nc, 0.0), xi2(nc, 0.0), factor(noise ? g.size() : 0);
+      if (noise) {
+        Normal normal{std::mt19937_64(prm_.seed)};
+        double mean1 = 0.0, mean2 = 0.0;
+        for (std::size_t c = 0; c < nc; ++c) {
+          xi1[c] = normal();
+          xi2[c] = normal();
+          mean1 += xi1[c];
+          mean2 += xi2[c];
+          for (int k = 0; k < nz; ++k) factor[c * nz + k] = 0.99 + 0.01 * normal.uniform();
+        }
+        mean1 /= static_cast<double>(nc);
+        mean2 /= static_cast<double>(nc);
+        for (std::size_t c = 0; c < nc; ++c) {
+          xi1[c] -= mean1;
+          xi2[c] -= mean2;
+        }
+      }
       for (std::size_t c = 0; c < nc; ++c) {
-        const double xi1 = noise ? normal() : 0.0;
-        const double xi2 = noise ? normal() : 0.0;
-        const double zb = 1.0 + 0.8 * xi1, zt = 1.07 + prm_.column_mass + 0.8 * xi2;
+        const double zb = 1.0 + 0.8 * xi1[c], zt = 1.07 + prm_.column_mass + 0.8 * xi2[c];
         for (int k = 0; k < nz; ++k) {
           const double z = g.z(k);
           double n = 0.25 * (1.0 - std::tanh(z - zt)) * (1.0 - std::tanh(zb - z)) + 1e-6;
-          if (noise) n *= 0.99 + 0.01 * normal.uniform();
+          if (noise) n *= factor[c * nz + k];
           engine_.set_primitive(c * nz + k, n, u, l->T);
         }
+      }
+      if (noise) {
+        const double r = prm_.column_mass / engine_.column_mass();
+        for (std::size_t i = 0; i < g.size(); ++i)
+          engine_.set_primitive(i, r * engine_.n_at(i), u, l->T);
       }
       st.mass_target = prm_.column_mass;
       engine_.renormalise();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "shaken/core/error.hpp"
 #include "shaken/core/layer.hpp"
 #include "shaken/core/plate.hpp"
 #include "shaken/md/event.hpp"
@@ -156,6 +157,50 @@ class EventTimeRegression : public std::runtime_error {
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_event_time_regression(const Event& e,
                                                                                double now) {
   throw EventTimeRegression(e, now);
+}
+
+// ------------------------------------------------------------------ start states
+/// The largest clock a state may hold: ulp(10^9) = 1.2e-7, still far below any event gap
+/// that matters (a clock of 10^300 would make every prediction land on the same time).
+inline constexpr double max_state_time = 1e9;
+
+/// A state to start from -- a new pour or a restored checkpoint -- checked as strictly as
+/// the simulator's own states: |t| <= max_state_time; every position, velocity and local
+/// time finite, with v² finite and local times not after t; advanced to t, each particle
+/// within one box length of the box horizontally (synchronize() wraps it in), none
+/// overlapping, below the plate or above the ceiling by more than `tol`. Throws
+/// InvalidParameter naming the first bad value.
+template <int Dim>
+void validate_start_state(std::span<const ParticleState<Dim>> ps, double t,
+                          const Layer<Dim>& layer, const Plate& plate, double g,
+                          bool periodic_vertical, double tol = 1e-9) {
+  require_range("state.time", t, -max_state_time, max_state_time, Bounds::closed);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto& q = ps[i];
+    const std::string at = "state.particles[" + std::to_string(i) + "]";
+    for (int a = 0; a < Dim; ++a) {
+      require_finite(at + ".r", q.r[a]);
+      require_finite(at + ".v", q.v[a]);
+    }
+    require_finite(at + ".v²", q.v.squaredNorm());
+    require_range(at + ".t", q.t, -max_state_time, t + event_time_tolerance * (1.0 + std::abs(t)),
+                  Bounds::closed);
+    const auto now = advanced(q, t, g).r;
+    for (int a = 0; a < Dim - 1 || (periodic_vertical && a < Dim); ++a) {
+      const double L = a < Dim - 1 ? layer.box[a] : layer.height;
+      require_range(at + ".r (advanced to the state's time)", now[a], -L, 2.0 * L, Bounds::closed);
+    }
+  }
+  const auto rep = check_configuration<Dim>(ps, t, layer, plate, g, periodic_vertical);
+  if (!(rep.max_overlap <= tol))
+    throw InvalidParameter("state.particles", "an overlap of " + InvalidParameter::format(rep.max_overlap),
+                           "no overlapping pair");
+  if (!(rep.max_below_plate <= tol))
+    throw InvalidParameter("state.particles", InvalidParameter::format(rep.max_below_plate) + " below the plate",
+                           "every particle above the plate");
+  if (!(rep.max_above_ceiling <= tol))
+    throw InvalidParameter("state.particles", InvalidParameter::format(rep.max_above_ceiling) + " above the ceiling",
+                           "every particle below the ceiling");
 }
 
 }  // namespace shaken::md

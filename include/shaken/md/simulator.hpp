@@ -222,6 +222,8 @@ class EventDriven {
     if (static_cast<std::int64_t>(s.particles.size()) != p_.layer.N)
       throw InvalidParameter("state.particles", std::to_string(s.particles.size()),
                              "exactly layer.N = " + std::to_string(p_.layer.N) + " particles");
+    validate_start_state<Dim>(s.particles, s.time, p_.layer,
+                              periodic_vertical ? Plate{} : p_.plate, p_.gravity, periodic_vertical);
     g_ = p_.gravity;
     law_ = p_.restitution;
     period_ = p_.cycle_period > 0.0

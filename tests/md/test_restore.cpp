@@ -1,0 +1,45 @@
+// Restored states are checked as strictly as new ones (docs/robustness.md, "Restored states
+// trusted blindly"): a state with a NaN, an overlap, a clock of 1e300 or a particle below
+// the plate is refused by the simulator's constructor, naming the value.
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <shaken/core/shaking.hpp>
+#include <shaken/md/simulator.hpp>
+
+#include "test_util.hpp"
+
+using namespace shaken;
+using namespace shaken::md;
+
+TEST_CASE_TEMPLATE("a restored state is validated like a new one", D, SHAKEN_ALL_DIMS) {
+  constexpr int d = D::value;
+  Params<d> p;
+  std::array<double, d - 1> b{};
+  b.fill(8.0);
+  p.layer = Layer<d>::from_poured_depth(b, 60.0, 4.3);
+  p.plate = Shaking::from_S_Gamma(8.0, 28.3, 4.3).plate();
+  p.sync_every_cycles = 1;
+  EventDriven<d> sim(p);
+  sim.run_cycles(3);  // ends on a synchronisation: a checkpointable state
+  const State<d> good = sim.state();
+  CHECK_NOTHROW(EventDriven<d>(p, good));
+  REQUIRE(good.particles.size() >= 2);
+
+  auto refused = [&](auto&& mutate, const char* name) {
+    State<d> s = good;
+    mutate(s);
+    CHECK_THROWS_WITH_AS(EventDriven<d>(p, s), doctest::Contains(name), InvalidParameter);
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  refused([&](State<d>& s) { s.particles[1].r[0] = nan; }, "state.particles[1].r");
+  refused([&](State<d>& s) { s.particles[0].v[d - 1] = nan; }, "state.particles[0].v");
+  refused([&](State<d>& s) { s.particles[0].v[0] = 1e160; }, "state.particles[0].v²");
+  refused([&](State<d>& s) { s.time = 1e300; }, "state.time");
+  refused([&](State<d>& s) { s.particles[0].t = s.time + 1.0; }, "state.particles[0].t");
+  refused([&](State<d>& s) { s.particles[1].r = s.particles[0].r; }, "overlap");
+  refused([&](State<d>& s) { s.particles[0].r[d - 1] = -2.0; }, "below the plate");
+  refused([&](State<d>& s) { s.particles[0].r[d - 1] = 59.9; }, "above the ceiling");
+  if constexpr (d > 1) refused([&](State<d>& s) { s.particles[0].r[0] = 1e6; }, "advanced to");
+}
