@@ -5,10 +5,10 @@
 #      every warning an error, and runs the unit suite,
 #   2. runs the long physics validation (ctest label `validation`),
 #   3. compiles the same tree at the other fixed level (preset strict-avx2 or strict-avx512,
-#      compile only), so that both levels are built warning-strict on every CPU and the
+#      compile only: nothing built is run, since this CPU may not run that level), so that both levels are built warning-strict on every CPU and the
 #      verdict does not depend on the CPU the command meets (docs/robustness.md),
 #   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
-#      (fuzz_csv, fuzz_checkpoint, fuzz_options, 5 s each; campaigns: docs/robustness.md),
+#      (fuzz_csv, fuzz_checkpoint, fuzz_state, fuzz_options, 5 s each; docs/robustness.md),
 #   5. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
 #   scripts/test.sh           all five (what CI runs). Timings: docs/robustness.md,
 #                             "The test command's time".
@@ -24,8 +24,9 @@ quick=0
 t0=$(date +%s)
 lap() { echo "shaken: $1 finished after $(( $(date +%s) - t0 )) s"; }
 # The highest fixed level this CPU runs, as the dynamic loader reports it.
+# (awk reads to the end: an early exit could kill the loader with SIGPIPE under pipefail)
 level=$(/lib64/ld-linux-x86-64.so.2 --help 2>/dev/null |
-        awk '/^ *x86-64-v[34] \(supported/ {print $1; exit}')
+        awk '/^ *x86-64-v[34] \(supported/ && !found {print $1; found = 1}')
 case "$level" in
   x86-64-v4) other=strict-avx2 ;;
   x86-64-v3) other=strict-avx512 ;;

@@ -13,6 +13,10 @@ target_link_libraries(shaken_test_main PUBLIC shaken::shaken doctest::doctest sh
 # preset: it does not run them, and building them under ASan cost minutes of CI time).
 option(SHAKEN_BUILD_VALIDATION "Build the long physics validation tests" ON)
 option(SHAKEN_HEADER_CHECK "Compile every public header on its own" ON)
+# doctest_discover_tests runs each test executable after it is linked (--list-test-cases);
+# the compile-only presets strict-avx2/strict-avx512 build for an ISA level the host may
+# not run (x86-64-v4 code on an AVX2 CPU would die of SIGILL there), so they turn it off.
+option(SHAKEN_DISCOVER_TESTS "Register the doctest cases with ctest (runs the executables)" ON)
 function(shaken_add_tests name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;PROPERTIES" ${ARGN})
   if(ARG_LABEL STREQUAL "validation" AND NOT SHAKEN_BUILD_VALIDATION)
@@ -25,8 +29,10 @@ function(shaken_add_tests name)
   # A ctest entry whose filter matches no test case would pass without running anything
   # (doctest exits 0; a ';' in a case name is a CMake list separator and cuts the filter):
   # its "test cases: 0" summary fails it instead.
-  doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL}
-                         FAIL_REGULAR_EXPRESSION "test cases: 0 [|]" ${ARG_PROPERTIES})
+  if(SHAKEN_DISCOVER_TESTS)
+    doctest_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL}
+                           FAIL_REGULAR_EXPRESSION "test cases: 0 [|]" ${ARG_PROPERTIES})
+  endif()
 endfunction()
 
 # Every public header compiles on its own (one generated translation unit per header).

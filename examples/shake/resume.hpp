@@ -83,36 +83,66 @@ class StopGrace {
 
 /// The checkpoint payload of the last cycle end at which a checkpoint could have been
 /// written and was not (kept in memory), so that a stop in the middle of a cycle or a
-/// stall loses only the cycles since.
+/// stall loses only the cycles since. A payload is taken at most once per `interval`
+/// seconds (the first always), so that keeping it costs little even when it is large.
 class LastGood {
  public:
+  static constexpr double interval = 1.0;
   /// `on_disk`: the cycle of the checkpoint the folder already holds (-1: none).
   explicit LastGood(std::int64_t on_disk) : on_disk_(on_disk) {}
+  /// Whether a payload taken now would be kept (call before building one).
+  bool due() const {
+    return cycle_ < 0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - taken_).count() >= interval;
+  }
   void keep(std::int64_t cycle, std::string payload) {
+    payload_.clear();
     cycle_ = cycle;
     payload_ = std::move(payload);
+    taken_ = std::chrono::steady_clock::now();
   }
   void written(std::int64_t cycle) {
     on_disk_ = cycle;
     payload_.clear();
   }
-  /// Writes the kept state, if any, through `write(payload)`; says what the folder holds.
+  /// Writes the kept state, if any, through `write(payload)`, and says what the folder
+  /// holds and what a resume does (`resume` is appended to the text). With no checkpoint
+  /// at all it removes run.json, so that the folder takes a fresh run again. A failure to
+  /// write is said too, never thrown: the caller is reporting another cause.
   template <class Write>
-  std::string write(Write&& write, const std::filesystem::path& dir) {
+  std::string write(Write&& write, const std::filesystem::path& dir, const std::string& resume) {
+    std::string failed;
     if (!payload_.empty()) {
-      write(std::move(payload_));
-      written(cycle_);
+      try {
+        write(std::move(payload_));
+        written(cycle_);
+      } catch (const std::exception& e) {
+        failed = " (writing the newer checkpoint of cycle " + std::to_string(cycle_) + " failed: " + e.what() + ")";
+      }
     }
-    if (on_disk_ < 0) return "no checkpoint was written (the run had not reached a cycle end at which one is taken)";
-    return "the checkpoint of cycle " + std::to_string(on_disk_) + " is in " +
-           checkpoint_path(dir).string() + " (continue with --resume " + dir.string() + ")";
+    if (on_disk_ < 0) {
+      std::error_code ec;
+      std::filesystem::remove(dir / "run.json", ec);
+      return "no checkpoint was written (the run had not reached a cycle end at which one is taken)" + failed +
+             "; " + dir.string() + " takes a fresh run";
+    }
+    return "the checkpoint of cycle " + std::to_string(on_disk_) + " is in " + checkpoint_path(dir).string() +
+           failed + " " + resume;
+  }
+  /// What a resume after a stop signal does.
+  static std::string continue_with(const std::filesystem::path& dir) {
+    return "(continue with --resume " + dir.string() + ")";
+  }
+  /// What a resume after a stall does: the run is deterministic, so it stalls again.
+  static std::string replays(const std::filesystem::path& dir) {
+    return "(--resume " + dir.string() + " replays the run from there and stalls again: "
+           "start a new run with other parameters, e.g. a collapse guard)";
   }
 
  private:
   std::int64_t on_disk_ = -1, cycle_ = -1;
   std::string payload_;
+  std::chrono::steady_clock::time_point taken_{};
 };
-
 
 /// Restores a checkpointed state through `restore()` (which validates it, throwing
 /// InvalidParameter), after checking that its clock `t` is the end of its cycle `t_cycle`;

@@ -176,9 +176,11 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   auto advance = [&](double t) {
     try {
       if (!solver.advance_to(t, [&] { return grace.expired(); }))
-        throw Interrupted(Interrupted::MidCycle{}, last_good.write(write_checkpoint, dir));
+        throw Interrupted(Interrupted::MidCycle{},
+                          last_good.write(write_checkpoint, dir, LastGood::continue_with(dir)));
     } catch (const shaken::Stalled& e) {
-      throw shaken::Stalled(std::string(e.what()) + "; " + last_good.write(write_checkpoint, dir));
+      throw shaken::Stalled(std::string(e.what()) + "; " +
+                            last_good.write(write_checkpoint, dir, LastGood::replays(dir)));
     } catch (const hy::SolverFault& e) {
       // The one known cause on a grid finer than the paper's 0.25, the production 0.125 among
       // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that
@@ -239,7 +241,7 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
       last_good.written(c);
       last_checkpoint = std::chrono::steady_clock::now();
       if (stop) throw Interrupted(dir.string());
-    } else if (c < total) {
+    } else if (c < total && last_good.due()) {
       last_good.keep(c, checkpoint_payload());
     }
   }

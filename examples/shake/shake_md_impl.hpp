@@ -216,9 +216,11 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
     try {
       if (sim->run_until(static_cast<double>(c) * sim->period(), [&] { return grace.expired(); }) ==
           md::RunEnd::stopped)
-        throw Interrupted(Interrupted::MidCycle{}, last_good.write(write_checkpoint, dir));
+        throw Interrupted(Interrupted::MidCycle{},
+                          last_good.write(write_checkpoint, dir, LastGood::continue_with(dir)));
     } catch (const shaken::Stalled& e) {
-      throw shaken::Stalled(std::string(e.what()) + "; " + last_good.write(write_checkpoint, dir));
+      throw shaken::Stalled(std::string(e.what()) + "; " +
+                            last_good.write(write_checkpoint, dir, LastGood::replays(dir)));
     }
     cycles_done = c;
     if (c == o.protocol.transient) {
@@ -236,7 +238,7 @@ nlohmann::json run_md_impl(MdOptions o, Law law, bool show_progress) {
         last_good.written(c);
         last_checkpoint = std::chrono::steady_clock::now();
         if (stop) throw Interrupted(dir.string());
-      } else {
+      } else if (last_good.due()) {
         last_good.keep(c, checkpoint_payload());
       }
     }

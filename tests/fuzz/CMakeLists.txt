@@ -22,6 +22,7 @@ function(shaken_add_fuzzer name corpus)
 endfunction()
 shaken_add_fuzzer(fuzz_csv csv)
 shaken_add_fuzzer(fuzz_checkpoint checkpoint)
+shaken_add_fuzzer(fuzz_state state)
 
 # The shake command line and its resume manifest run.json (headers of examples/shake).
 find_package(CLI11 CONFIG REQUIRED)

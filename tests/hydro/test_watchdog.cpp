@@ -74,10 +74,24 @@ TEST_CASE_TEMPLATE("a restored continuum state is validated like a new one", D, 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t last = good.fields.size() - 1;
   refused([&](auto& st) { st.fields[1][3] = nan; }, "state.fields[1][3]");
+  refused([&](auto& st) { st.fields[last][4] = std::numeric_limits<double>::infinity(); },
+          "state.fields[");
   refused([&](auto& st) { st.fields[0][2] = -1e-3; }, "state.fields[0][2]");
-  refused([&](auto& st) { st.fields[last][0] = -1.0; }, "state.fields[");
   refused([&](auto& st) { st.time = 1e300; }, "state.time");
-  refused([&](auto& st) { st.dt = 0.0; }, "state.dt");
+  refused([&](auto& st) { st.dt = -1e-5; }, "state.dt");
+  refused([&](auto& st) { st.dt = nan; }, "state.dt");
+  // what the engines themselves store is accepted: scheme R keeps a T < 0 until its next
+  // step clips it, scheme M has dt = 0 before its first step
+  auto negative_T = good;
+  negative_T.fields[last][0] = -1e-3;
+  CHECK_NOTHROW(s.restore(negative_T));
+  auto unstepped = good;
+  unstepped.dt = 0.0;
+  CHECK_NOTHROW(s.restore(unstepped));
+  CHECK_NOTHROW(s.restore(good));
   // a refused state leaves the solver as it was
   CHECK(s.state().time == good.time);
+  // scheme M's own state before its first step restores
+  Solver<d, model::Spheres, scheme::Muscl, step::SspRk2> m(p);
+  CHECK_NOTHROW(m.restore(m.state()));
 }

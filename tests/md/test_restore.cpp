@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include <shaken/core/shaking.hpp>
+#include <shaken/md/check.hpp>
 #include <shaken/md/simulator.hpp>
 
 #include "test_util.hpp"
@@ -42,4 +45,46 @@ TEST_CASE_TEMPLATE("a restored state is validated like a new one", D, SHAKEN_ALL
   refused([&](State<d>& s) { s.particles[0].r[d - 1] = -2.0; }, "below the plate");
   refused([&](State<d>& s) { s.particles[0].r[d - 1] = 59.9; }, "above the ceiling");
   if constexpr (d > 1) refused([&](State<d>& s) { s.particles[0].r[0] = 1e6; }, "advanced to");
+  refused([&](State<d>& s) { s.next_sample = std::numeric_limits<std::int64_t>::min(); },
+          "state.next_sample");
+  refused([&](State<d>& s) { s.next_cycle = 0; }, "state.next_cycle");
+  refused([&](State<d>& s) { s.initial_energy = nan; }, "state.initial_energy");
+}
+
+TEST_CASE_TEMPLATE("the configuration check finds the worst overlap a brute-force scan finds", D,
+                   SHAKEN_ALL_DIMS) {
+  // random points (overlapping freely) in boxes with short and long periodic axes, walled
+  // and fully periodic; overlaps (distance < σ) must match the O(N²) minimum-image scan
+  constexpr int d = D::value;
+  std::mt19937_64 rng(7);
+  for (double L : {1.5, 2.5, 7.0}) {
+    for (bool periodic : {false, true}) {
+      std::array<double, d - 1> b{};
+      b.fill(L);
+      const auto layer = Layer<d>::with_particles(b, 9.0, 40);
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      std::vector<ParticleState<d>> ps(40);
+      for (auto& q : ps) {
+        for (int a = 0; a < d - 1; ++a) q.r[a] = L * u(rng);
+        q.r[d - 1] = periodic ? 9.0 * u(rng) : 0.5 + 8.0 * u(rng);
+      }
+      double brute = -1e300;
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        for (std::size_t j = i + 1; j < ps.size(); ++j) {
+          double s = 0.0;
+          for (int a = 0; a < d; ++a) {
+            double x = ps[i].r[a] - ps[j].r[a];
+            const double len = a < d - 1 ? L : 9.0;
+            if (a < d - 1 || periodic) x -= len * std::nearbyint(x / len);
+            s += x * x;
+          }
+          brute = std::max(brute, 1.0 - std::sqrt(s));
+        }
+      REQUIRE(brute > 0.0);  // the points do overlap
+      const auto rep = check_configuration<d>(ps, 0.0, layer, Plate{}, 0.0, periodic);
+      CAPTURE(L);
+      CAPTURE(periodic);
+      CHECK(rep.max_overlap == brute);
+    }
+  }
 }

@@ -23,12 +23,12 @@ shaken_stop_case(sigterm_hydro_long_cycle 130 5 4 1 "interrupted in the middle o
 # A second signal ends the run at once.
 shaken_stop_case(second_signal 130 1 4 2 ""
                  hydro --S 8 --Gamma 5.68 --grid-dim 3 --dz 0.25 --transient 1 --cycles 1)
-# The reference layer with constant e = 0.9 and no collapse guard: a particle chatters on
-# the plate from cycle 53 (seed 1), the watchdog stops the run (status 5) naming it, and
-# the checkpoint of the last synchronised cycle is written.
+# The reference layer with constant e = 0.3 and no collapse guard collapses as it settles
+# (pair collisions at one instant, t = 0.21, before the first cycle ends): the watchdog
+# stops the run (status 5) naming the collisions and particles, and frees the folder.
 shaken_stop_case(stalled_md 5 600 0 0
-                 "MD stalled at t = .*: 0 pair, [1-9][0-9]* plate, 0 ceiling collisions.*particles of the next events .count.: [0-9]+ .64.*the checkpoint of cycle [0-9]+ is in"
-                 md --S 8 --Gamma 56.5 --restitution constant --collapse-speed 0)
+                 "MD stalled at t = .*: 4194304 events advanced the clock by .*[1-9][0-9]* pair, .*particles of the next events .count.: [0-9]+ .[0-9]+.*no checkpoint was written.*takes a fresh run"
+                 md --S 8 --Gamma 56.5 --restitution constant --e 0.3 --collapse-speed 0)
 # The same with the default guard runs past it (80 cycles).
 shaken_stop_case(constant_e_with_guard 0 600 0 0 "shake md: S8_G56.5"
                  md --S 8 --Gamma 56.5 --restitution constant --transient 60 --cycles 20)
@@ -36,3 +36,7 @@ add_test(NAME "robustness/damaged states in valid checkpoints are refused"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damaged_state.sh ${_shake} ${_tmp}/damaged)
 set_tests_properties("robustness/damaged states in valid checkpoints are refused" PROPERTIES
                      LABELS robustness TIMEOUT 600 PASS_REGULAR_EXPRESSION "damaged states: refused")
+shaken_add_tests(robustness_tests LABEL robustness SOURCES test_last_good.cpp)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(robustness_tests PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/shake)

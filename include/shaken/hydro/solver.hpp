@@ -197,9 +197,10 @@ class Solver {
   const StateType& state() const noexcept { return engine_.state(); }
   /// Restore a state taken from a solver with the same parameters; the run then continues
   /// bit for bit as the original would have.
-  /// Continues from a saved state, checked as strictly as a new one (InvalidParameter
-  /// naming the first bad value): every value finite, n > 0 and the last field (T, or the
-  /// energy density of scheme M) >= 0 on every node, |time| <= kMaxTime, dt > 0.
+  /// Continues from a saved state, checked as strictly as the engines' own states
+  /// (InvalidParameter naming the first bad value): every value finite, n >= 0 on every
+  /// node (both schemes floor n), |time| <= kMaxTime, dt >= 0 (0 before scheme M's first
+  /// step). T is not bounded below: scheme R stores a T < 0 that its next step clips.
   void restore(const StateType& s) {
     validate_state(s, engine_.grid().size());
     watch_.restart();
@@ -212,17 +213,15 @@ class Solver {
       if (f.size() != N)
         throw InvalidParameter("state", std::to_string(f.size()) + " values per field",
                                std::to_string(N) + " (the grid size)");
-    const std::size_t last = s.fields.size() - 1;
     for (std::size_t k = 0; k < s.fields.size(); ++k)
       for (std::size_t i = 0; i < N; ++i) {
         const double v = s.fields[k][i];
-        const bool ok = std::isfinite(v) && (k != 0 || v > 0.0) && (k != last || v >= 0.0);
-        if (!ok)
+        if (!(std::isfinite(v) && (k != 0 || v >= 0.0)))
           throw InvalidParameter("state.fields[" + std::to_string(k) + "][" + std::to_string(i) + "]",
-                                 v, k == 0 ? "(0, inf)" : (k == last ? "[0, inf)" : "finite"));
+                                 v, k == 0 ? "[0, inf)" : "finite values");
       }
     require_range("state.time", s.time, -kMaxTime, kMaxTime, Bounds::closed);  // t₀ < 0
-    require_range("state.dt", s.dt, 0.0, kMaxTime, Bounds::open_closed);
+    require_range("state.dt", s.dt, 0.0, kMaxTime, Bounds::closed);
     require_finite("state.mass_target", s.mass_target);
     require_finite("state.plate_stress_integral", s.plate_stress_integral);
     require_finite("state.ceiling_stress_integral", s.ceiling_stress_integral);

@@ -131,9 +131,10 @@ class CellList {
   /// Whether any of the 3^Dim cells around c is a periodic image (c on a periodic face);
   /// otherwise every shift for_neighbour_cells / for_slab_cells passes is 0.
   bool wraps_around(const std::array<int, Dim>& c) const noexcept {
-    bool w = false;
-    for (int a = 0; a < Dim; ++a) w |= periodic_[a] & ((c[a] == 0) | (c[a] == n_[a] - 1));
-    return w;
+    int w = 0;  // branch-free: bitwise on 0/1 ints (clang warns on bitwise bool operands)
+    for (int a = 0; a < Dim; ++a)
+      w |= int{periodic_[a]} & (int{c[a] == 0} | int{c[a] == n_[a] - 1});
+    return w != 0;
   }
 
   /// First particle of cell `flat` (-1 if empty) and the next one after j in its cell.

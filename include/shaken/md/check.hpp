@@ -37,48 +37,99 @@ struct ConfigurationReport {
 };
 
 /// Checks particles (lazy states) advanced to time t. periodic_vertical: bulk box.
+/// Pairs are found through a grid of cells at least σ wide (sorted cell keys, the 3^d
+/// neighbouring cells of each particle), so the check is O(N log N) also for wide layers;
+/// distances use minimum images on the periodic axes. Independent of md::CellList.
 template <int Dim>
 ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy, double t,
                                         const Layer<Dim>& layer, const Plate& plate, double g,
                                         bool periodic_vertical) {
-  std::vector<Vec<Dim>> r(lazy.size());
-  for (std::size_t n = 0; n < lazy.size(); ++n) r[n] = advanced(lazy[n], t, g).r;
+  const std::size_t n = lazy.size();
+  std::vector<Vec<Dim>> r(n);
+  for (std::size_t q = 0; q < n; ++q) r[q] = advanced(lazy[q], t, g).r;
   ConfigurationReport rep;
   rep.max_overlap = -1e300;
   rep.max_below_plate = -1e300;
   rep.max_above_ceiling = -1e300;
   std::array<double, Dim> len{};
-  for (int a = 0; a < Dim - 1; ++a) len[a] = layer.box[a];
+  std::array<bool, Dim> per{};
+  for (int a = 0; a < Dim - 1; ++a) {
+    len[a] = layer.box[a];
+    per[a] = true;
+  }
   len[Dim - 1] = layer.height;
+  per[Dim - 1] = periodic_vertical;
+  // cells: on a periodic axis ⌊L⌋ cells of width L/⌊L⌋ >= 1 over [0, L) (wrapped); on the
+  // walled vertical axis cells of width 1 over [-1, height + 1] (positions clamped there:
+  // anything beyond is reported by the wall checks below)
+  std::array<std::int64_t, Dim> cells{};
+  std::array<double, Dim> width{}, lo{};
+  for (int a = 0; a < Dim; ++a) {
+    const double span = per[a] ? len[a] : len[a] + 2.0;
+    cells[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(std::min(span, 1e6))));
+    width[a] = span / static_cast<double>(cells[a]);
+    lo[a] = per[a] ? 0.0 : -1.0;
+  }
+  auto cell_of = [&](const Vec<Dim>& x) {
+    std::array<std::int64_t, Dim> c{};
+    for (int a = 0; a < Dim; ++a) {
+      double u = x[a] - lo[a];
+      if (per[a]) u -= len[a] * std::floor(u / len[a]);
+      else u = std::clamp(u, 0.0, len[a] + 2.0);
+      c[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(u / width[a]), 0, cells[a] - 1);
+    }
+    return c;
+  };
+  auto key_of = [&](const std::array<std::int64_t, Dim>& c) {
+    std::int64_t k = 0;
+    for (int a = 0; a < Dim; ++a) k = k * cells[a] + c[a];
+    return k;
+  };
+  std::vector<std::pair<std::int64_t, std::size_t>> sorted(n);
+  std::vector<std::array<std::int64_t, Dim>> cell(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    cell[q] = cell_of(r[q]);
+    sorted[q] = {key_of(cell[q]), q};
+  }
+  std::sort(sorted.begin(), sorted.end());
   auto dist2 = [&](std::size_t i, std::size_t j) {
     double s = 0.0;
     for (int a = 0; a < Dim; ++a) {
       double d = r[i][a] - r[j][a];
-      if (a < Dim - 1 || periodic_vertical) d -= len[a] * std::nearbyint(d / len[a]);
+      if (per[a]) d -= len[a] * std::nearbyint(d / len[a]);
       s += d * d;
     }
     return s;
   };
-  const int z = Dim - 1;
-  std::vector<std::size_t> order(r.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto zw = [&](std::size_t i) {
-    double v = r[i][z];
-    if (periodic_vertical) v -= len[z] * std::floor(v / len[z]);
+  // the distinct neighbouring cell coordinates per axis (fewer than 3 on a short axis)
+  auto around = [&](int a, std::int64_t c) {
+    std::vector<std::int64_t> v;
+    for (std::int64_t o = -1; o <= 1; ++o) {
+      std::int64_t x = c + o;
+      if (per[a]) x = ((x % cells[a]) + cells[a]) % cells[a];
+      else if (x < 0 || x >= cells[a]) continue;
+      if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+    }
     return v;
   };
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return zw(a) < zw(b); });
-  const std::size_t n = order.size();
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::size_t i = order[a];
-    for (std::size_t b = a + 1; b < n && zw(order[b]) - zw(i) < 1.0 + 1e-6; ++b)
-      rep.max_overlap = std::max(rep.max_overlap, 1.0 - std::sqrt(dist2(i, order[b])));
-    if (periodic_vertical)
-      for (std::size_t b = 0; b < a && zw(order[b]) + len[z] - zw(i) < 1.0 + 1e-6; ++b)
-        rep.max_overlap = std::max(rep.max_overlap, 1.0 - std::sqrt(dist2(i, order[b])));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<std::vector<std::int64_t>, Dim> ax;
+    for (int a = 0; a < Dim; ++a) ax[a] = around(a, cell[i][a]);
+    std::array<std::size_t, Dim> pick{};
+    while (true) {
+      std::array<std::int64_t, Dim> c{};
+      for (int a = 0; a < Dim; ++a) c[a] = ax[a][pick[a]];
+      const std::int64_t k = key_of(c);
+      auto it = std::lower_bound(sorted.begin(), sorted.end(), std::pair<std::int64_t, std::size_t>{k, 0});
+      for (; it != sorted.end() && it->first == k; ++it)
+        if (it->second > i) rep.max_overlap = std::max(rep.max_overlap, 1.0 - std::sqrt(dist2(i, it->second)));
+      int a = 0;
+      while (a < Dim && ++pick[a] == ax[a].size()) pick[a++] = 0;
+      if (a == Dim) break;
+    }
     if (!periodic_vertical) {
-      rep.max_below_plate = std::max(rep.max_below_plate, plate.position(t) + 0.5 - r[i][z]);
-      rep.max_above_ceiling = std::max(rep.max_above_ceiling, r[i][z] + 0.5 - layer.height);
+      rep.max_below_plate = std::max(rep.max_below_plate, plate.position(t) + 0.5 - r[i][Dim - 1]);
+      rep.max_above_ceiling = std::max(rep.max_above_ceiling, r[i][Dim - 1] + 0.5 - layer.height);
     }
   }
   return rep;

@@ -224,6 +224,16 @@ class EventDriven {
                              "exactly layer.N = " + std::to_string(p_.layer.N) + " particles");
     validate_start_state<Dim>(s.particles, s.time, p_.layer,
                               periodic_vertical ? Plate{} : p_.plate, p_.gravity, periodic_vertical);
+    // the schedule counters (pushed as 32-bit event indices; a negative sample index would
+    // make the constructor count up to the present one by one)
+    constexpr auto imax = std::numeric_limits<std::int32_t>::max();
+    if (s.next_sample < 0 || s.next_sample > imax ||
+        (p_.sample_count >= 0 && s.next_sample > p_.sample_count))
+      throw InvalidParameter("state.next_sample", std::to_string(s.next_sample),
+                             "[0, sample_count] (at most 2^31 - 1)");
+    if (s.next_cycle < 1 || s.next_cycle > imax)
+      throw InvalidParameter("state.next_cycle", std::to_string(s.next_cycle), "[1, 2^31 - 1]");
+    require_finite("state.initial_energy", s.initial_energy);
     g_ = p_.gravity;
     law_ = p_.restitution;
     period_ = p_.cycle_period > 0.0
