@@ -84,9 +84,9 @@ TEST_CASE_TEMPLATE("the configuration check finds the worst overlap a brute-forc
       const auto rep = check_configuration<d>(ps, 0.0, layer, Plate{}, 0.0, periodic);
       CAPTURE(L);
       CAPTURE(periodic);
-      // the same worst pair: equal up to the rounding of the two distance loops, which a
-      // compiler may contract into FMAs differently (a wrong pair would differ by far more)
-      CHECK(rep.max_overlap == doctest::Approx(brute).epsilon(1e-12));
+      // the same worst pair, bit for bit: this target is compiled with -ffp-contract=off
+      // (tests/md/CMakeLists.txt), so neither distance loop is contracted into FMAs
+      CHECK(rep.max_overlap == brute);
     }
   }
 }
