@@ -2,15 +2,20 @@
 # The test command. Installs the missing Debian packages, then
 #   1. builds the `test` preset (optimised, assertions on) at the fixed x86-64 level this CPU
 #      runs (x86-64-v4 on an AVX-512 CPU, x86-64-v3 on an AVX2 one; glibc's own check) with
-#      every warning an error, and runs the unit suite,
-#   2. runs the long physics validation (ctest label `validation`),
+#      every warning an error, and runs the unit suite (after stage 2 has started),
+#   2. starts the long physics validation (ctest label `validation`) in the background at
+#      the lowest CPU priority (nice 19), before the unit suite runs: it runs on the cycles
+#      the other stages leave idle and cannot slow their timing-sensitive tests (stop-signal
+#      deadlines),
 #   3. compiles the same tree at the other fixed level (preset strict-avx2 or strict-avx512,
-#      compile only: nothing built is run, since this CPU may not run that level), so that both levels are built warning-strict on every CPU and the
-#      verdict does not depend on the CPU the command meets (docs/robustness.md),
+#      compile only: nothing built is run, since this CPU may not run that level), so that
+#      both levels are built warning-strict on every CPU and the verdict does not depend on
+#      the CPU the command meets (docs/robustness.md),
 #   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_state, fuzz_options, 5 s each; docs/robustness.md),
-#   5. builds the `sanitize` preset (ASan + UBSan, -O2) and runs the unit suite under it.
-#   scripts/test.sh           all five (what CI runs). Timings: docs/robustness.md,
+#   5. builds the `sanitize` preset (ASan + UBSan, -O2 -g1) and runs the unit suite under it,
+#   6. waits for the validation of stage 2, prints its log and fails if it failed.
+#   scripts/test.sh           all of it (what CI runs). Timings: docs/robustness.md,
 #                             "The test command's time".
 #   scripts/test.sh --quick   step 1 only
 set -euo pipefail
@@ -35,16 +40,48 @@ esac
 echo "shaken: the test build targets $level; $other is compiled only"
 cmake --preset test -DSHAKEN_MARCH="$level" -DSHAKEN_FLOW_WARNINGS_FATAL=ON
 cmake --build --preset test
+if [ "$quick" = 1 ]; then
+  ctest --preset test
+  lap "unit suite"
+  exit 0
+fi
+
+# Stage 2 in the background; its ctest output goes to a log printed at the end (or at once
+# if a foreground stage fails first, so that nothing it found is hidden).
+vlog=build/test/validation.log
+vpid=
+stop_validation() {
+  if [ -n "$vpid" ] && kill -0 "$vpid" 2>/dev/null; then
+    kill -- -"$vpid" 2>/dev/null || kill "$vpid" 2>/dev/null || true
+    wait "$vpid" 2>/dev/null || true
+    echo "shaken: a stage failed; the validation was stopped. Its log so far:" >&2
+    cat "$vlog" >&2 || true
+  fi
+}
+trap stop_validation EXIT
+set -m   # the background stage gets its own process group, so that it can be stopped whole
+nice -n 19 ctest --preset validation > "$vlog" 2>&1 &
+vpid=$!
+set +m
+echo "shaken: validation started in the background (nice 19), log $vlog"
+
 ctest --preset test
 lap "unit suite"
-if [ "$quick" = 0 ]; then
-  ctest --preset validation
-  lap "validation"
-  cmake --preset "$other"
-  cmake --build --preset "$other"
-  lap "compile-only build $other"
-  cmake --workflow --preset fuzz
-  lap "fuzz smoke run"
-  cmake --workflow --preset sanitize
-  lap "sanitizer suite"
+cmake --preset "$other"
+cmake --build --preset "$other"
+lap "compile-only build $other"
+cmake --workflow --preset fuzz
+lap "fuzz smoke run"
+cmake --workflow --preset sanitize
+lap "sanitizer suite"
+
+vrc=0
+wait "$vpid" || vrc=$?
+vpid=
+trap - EXIT
+cat "$vlog"
+lap "validation (run beside stages 1 and 3-5)"
+if [ "$vrc" != 0 ]; then
+  echo "shaken: the validation failed (ctest exit $vrc)" >&2
+  exit "$vrc"
 fi

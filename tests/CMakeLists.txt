@@ -26,6 +26,13 @@ function(shaken_add_tests name)
   target_link_libraries(${name} PRIVATE shaken_test_main shaken::shaken doctest::doctest
                                         shaken_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  # The long physics runs are built as users build `shake` (the demo preset's -O3), with the
+  # assertions kept: the continuum column runs 1.5x faster than at the test build's -O2
+  # (S = 50, Gamma = 2.84, 10 cycles: 25.1 against 37.9 CPU-s, Zen 5, same step count and
+  # figures), which is most of the validation's time (docs/robustness.md §8).
+  if(ARG_LABEL STREQUAL "validation")
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O3>)
+  endif()
   # A ctest entry whose filter matches no test case would pass without running anything
   # (doctest exits 0; a ';' in a case name is a CMake list separator and cuts the filter):
   # its "test cases: 0" summary fails it instead.
