@@ -12,10 +12,19 @@ execute_process(COMMAND ${_revision_cmd})  # so that the file exists at generati
 add_custom_target(shake_revision COMMAND ${_revision_cmd} BYPRODUCTS ${_revision_cpp}
                   COMMENT "git revision for the run manifests")
 
-add_executable(shake shake_main.cpp shake_md.cpp shake_md1.cpp shake_md2.cpp shake_md3.cpp
-                     shake_hydro.cpp shake_hydro1.cpp shake_hydro2.cpp shake_hydro3.cpp
-                     shake_reproduce.cpp
-                     ${_revision_cpp})
+# One translation unit per engine and dimension (shake_md<d>.cpp, shake_hydro<d>.cpp),
+# generated from one template each: they differ only by the dimension.
+set(_dim_sources)
+foreach(_engine md hydro)
+  foreach(SHAKE_DIM 1 2 3)
+    set(_out ${CMAKE_CURRENT_BINARY_DIR}/shake_${_engine}${SHAKE_DIM}.cpp)
+    configure_file(shake_${_engine}_dim.cpp.in ${_out} @ONLY)
+    list(APPEND _dim_sources ${_out})
+  endforeach()
+endforeach()
+
+add_executable(shake shake_main.cpp shake_md.cpp shake_hydro.cpp shake_reproduce.cpp
+                     ${_dim_sources} ${_revision_cpp})
 add_dependencies(shake shake_revision)
 target_link_libraries(shake PRIVATE shaken::shaken CLI11::CLI11 nlohmann_json::nlohmann_json
                                     Threads::Threads shaken_warnings)
@@ -25,7 +34,8 @@ target_compile_definitions(shake PRIVATE SHAKEN_SOURCE_DIR="${PROJECT_SOURCE_DIR
 # the column runs of the reproduction are built exactly as without it.
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
-  set_source_files_properties(shake_hydro2.cpp shake_hydro3.cpp PROPERTIES
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/shake_hydro2.cpp
+                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro3.cpp PROPERTIES
                               COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
   target_link_libraries(shake PRIVATE ${OpenMP_CXX_LIBRARIES})
 endif()

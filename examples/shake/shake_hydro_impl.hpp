@@ -1,6 +1,6 @@
 #pragma once
 // `shake hydro`: one continuum run under the study protocol on a 1-D (column), 2-D or
-// 3-D grid with the 3-D Jenkins–Richman sphere model. Included by shake_hydro<D>.cpp.
+// 3-D grid with the 3-D Jenkins–Richman sphere model. Included by shake_hydro<D>.cpp (generated from shake_hydro_dim.cpp.in).
 //
 // Per sample: the horizontally averaged plate-frame profile; z_max from the plate-frame
 // ν on the native grid plus z_p(t_j) (physics.md §5.3); ν and T mapped to the lab grid

@@ -1,6 +1,6 @@
 #pragma once
 // `shake md`: one event-driven MD run under the study protocol, for Dim = 1, 2, 3.
-// Included by shake_md<Dim>.cpp, one translation unit per dimension.
+// Included by shake_md<Dim>.cpp (generated from shake_md_dim.cpp.in), one translation unit per dimension.
 //
 // Lab-frame bins of width --bin on [0, ceiling], counted by particle centres. Per sample
 // the recorder takes ν per bin (for z_max and the ν profiles) and, weighted by the bin's
