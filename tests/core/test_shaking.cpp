@@ -81,6 +81,34 @@ TEST_CASE("S, Gamma and f* convert both ways") {
   CHECK(a.amplitude * a.omega * a.omega == doctest::Approx(56.5).epsilon(1e-13));
 }
 
+TEST_CASE("from S and f*: Gamma = f* sqrt(4 pi^2 S / H) (physics.md §1.2)") {
+  // physics.md §1.3 as printed: (S, f*) = (8, 0.6628) and (50, 2.6370) are Γ = 5.68 and 56.5.
+  CHECK(Shaking::from_S_fstar(8.0, 0.6628, 4.30).Gamma == doctest::Approx(5.68).epsilon(1e-4));
+  CHECK(Shaking::from_S_fstar(50.0, 2.6370, 4.30).Gamma == doctest::Approx(56.5).epsilon(1e-4));
+  for (const double S : {0.37, 8.0, 50.0})
+    for (const double fstar : {0.1, 0.6628, 1.3}) {
+      CAPTURE(S);
+      CAPTURE(fstar);
+      const Shaking p = Shaking::from_S_fstar(S, fstar, 4.30);
+      // S = (Γ/f*)² H/(4π²), the definition, and the given f* back
+      CHECK((p.Gamma / fstar) * (p.Gamma / fstar) * 4.30 / (4.0 * M_PI * M_PI) ==
+            doctest::Approx(S).epsilon(1e-13));
+      CHECK(p.S == S);
+      CHECK(p.fstar == doctest::Approx(fstar).epsilon(1e-13));
+      CHECK(p.amplitude * p.omega * p.omega == doctest::Approx(p.Gamma).epsilon(1e-13));
+      // bit-identical to the conversion the command line did before it moved here
+      const Shaking old = Shaking::from_S_Gamma(S, fstar * std::sqrt(4.0 * M_PI * M_PI * S / 4.30), 4.30);
+      CHECK(p.Gamma == old.Gamma);
+      CHECK(p.amplitude == old.amplitude);
+      CHECK(p.omega == old.omega);
+      CHECK(p.frequency == old.frequency);
+      CHECK(p.fstar == old.fstar);
+    }
+  CHECK_THROWS_AS(Shaking::from_S_fstar(0.0, 0.5, 4.30), shaken::InvalidParameter);
+  CHECK_THROWS_AS(Shaking::from_S_fstar(8.0, -0.5, 4.30), shaken::InvalidParameter);
+  CHECK_THROWS_AS(Shaking::from_S_fstar(8.0, 0.5, 0.0), shaken::InvalidParameter);
+}
+
 TEST_CASE("the column-mass convention for f* realises a larger S (physics.md §7.3)") {
   // f = f*/sqrt(H/0.9): fed the paper's f* = 0.6628 at Γ = 5.68, S becomes 8/0.9 ≈ 8.89.
   const Shaking p = Shaking::from_Gamma_fstar(5.68, 0.66277, 4.30 / 0.9);

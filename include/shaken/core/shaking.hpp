@@ -3,7 +3,8 @@
 //   Γ = A ω²/g,  f* = f sqrt(L/g),  S = Γ A/σ = (Γ/f*)² L/(4π² σ),
 // where L is the length that makes f dimensionless: the poured depth H in [P12]
 // (the default), or the column mass M in the reference continuum code (physics.md §7.3).
-// Inverse relations: A = S σ/Γ, ω = Γ sqrt(g/(S σ)), f = ω/2π, f* = (Γ/2π) sqrt(L/(S σ)).
+// Inverse relations: A = S σ/Γ, ω = Γ sqrt(g/(S σ)), f = ω/2π, f* = (Γ/2π) sqrt(L/(S σ)),
+// Γ = f* sqrt(4π² S σ/L).
 
 #include <cmath>
 #include <numbers>
@@ -58,6 +59,16 @@ struct Shaking {
     p.amplitude = Gamma / (p.omega * p.omega);
     p.S = Gamma * p.amplitude;
     return p;
+  }
+
+  /// From shaking strength S, dimensionless frequency f* and length L (physics.md §1.2):
+  /// S = (Γ/f*)² L/(4π² σ) gives Γ = f* sqrt(4π² S/L); the rest as from_S_Gamma.
+  static Shaking from_S_fstar(double S, double fstar, double length) {
+    require_positive("S", S);
+    require_positive("fstar", fstar);
+    require_positive("H", length);
+    constexpr double pi = std::numbers::pi;
+    return from_S_Gamma(S, fstar * std::sqrt(4.0 * pi * pi * S / length), length);
   }
 
   /// From the plate's amplitude A and frequency f directly (L still needed for f*).
