@@ -14,6 +14,7 @@
 #include <initializer_list>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -67,101 +68,42 @@ inline CLI::Validator strict_bool(std::string name) {
       "1/0");
 }
 
-/// Limits of the count options (docs/robustness.md): the protocol's as in Protocol::validate.
-inline constexpr int max_jobs = 1024;
-inline constexpr int max_threads = 256;
-
-inline void add_point_options(CLI::App* app, PointOptions& o, const std::string& out_help) {
-  app->add_option("--S", o.S, "shaking strength S = Gamma A / sigma");
-  app->add_option("--Gamma", o.Gamma, "peak plate acceleration / g");
-  app->add_option("--fstar", o.fstar, "dimensionless frequency f sqrt(H/g)");
-  app->add_option("--H", o.H, "poured depth H / sigma (also the length in f*)")
-      ->capture_default_str();
-  app->add_option("--e", o.e, "normal restitution coefficient, in (0, 1]")->capture_default_str();
-  app->add_option("--transient", o.protocol.transient, "transient cycles before sampling")
-      ->capture_default_str()
-      ->transform(strict_integer<int>("transient", 0, max_transient_cycles));
-  app->add_option("--cycles", o.protocol.sampled, "sampled cycles")
-      ->capture_default_str()
-      ->transform(strict_integer<int>("cycles", 1, max_sampled_cycles));
-  app->add_option("--phases", o.protocol.phases, "samples per cycle")
-      ->capture_default_str()
-      ->transform(strict_integer<int>("phases", 1, max_phases));
-  app->add_flag(
-      "--quick", o.quick,
-      "short protocol: 20 sampled cycles after >= 30 transient cycles and >= 60 time units");
-  app->add_option("--out", o.out, out_help);
-  app->add_option("--seed", o.seed, "random seed")
-      ->capture_default_str()
-      ->transform(strict_integer<std::uint64_t>("seed", 0, std::numeric_limits<std::uint64_t>::max()));
-  app->add_option("--resume", o.resume, "continue the killed run in this folder");
-  app->add_option("--checkpoint-seconds", o.checkpoint_seconds,
-                  "wall seconds between checkpoints, in [0, 1e9] (0: at every cycle where one can be taken)")
-      ->capture_default_str();
+/// Registers the options of a table (option_table.hpp) with CLI11, in the table's order:
+/// integers read by strict_integer in the entry's range, booleans by strict_bool, flags as
+/// flags; `out_help` is the help of an entry that has none (--out).
+template <class Options, class Table>
+void add_table_options(CLI::App* app, Options& o, const Table& table, const std::string& out_help = {}) {
+  for_each_option(table, [&](const auto& e) {
+    if (!e.cli) return;
+    auto& v = e.get(o);
+    using T = std::remove_cvref_t<decltype(v)>;
+    const std::string name = std::string("--") + e.cli, help = e.help ? e.help : out_help;
+    if constexpr (std::is_same_v<T, bool>) {
+      if (e.has(is_flag)) {
+        app->add_flag(name, v, help);
+        return;
+      }
+    }
+    CLI::Option* c = app->add_option(name, v, help);
+    if (!e.has(no_default)) c->capture_default_str();
+    if constexpr (std::is_same_v<T, bool>)
+      c->transform(strict_bool(e.cli));
+    else if constexpr (std::is_integral_v<T>)
+      c->transform(strict_integer<T>(e.cli, static_cast<T>(e.lo), static_cast<T>(e.hi)));
+  });
 }
 
-inline void add_hydro_options(CLI::App* c, HydroOptions& h) {
-  c->add_option("--grid-dim", h.grid_dim, "grid dimension 1 (column), 2 or 3")
-      ->capture_default_str()
-      ->transform(strict_integer<int>("grid-dim", 1, 3));
-  c->add_option("--scheme", h.scheme, "R (reference) or M (finite volume)")->capture_default_str();
-  c->add_option("--Lx", h.Lx, "box size along x")->capture_default_str();
-  c->add_option("--Ly", h.Ly, "box size along y")->capture_default_str();
-  c->add_option("--Lz", h.Lz, "plate-frame ceiling height")->capture_default_str();
-  c->add_option("--dz", h.dz, "vertical grid spacing")->capture_default_str();
-  c->add_option("--dx", h.dx, "horizontal grid spacing")->capture_default_str();
-  c->add_option("--pressure-factor", h.pressure_factor, "two | one_plus_e")->capture_default_str();
-  c->add_option("--transport", h.transport, "reference | enskog_full")->capture_default_str();
-  c->add_option("--eT", h.e_T, "temperature-dependent restitution (1/0)")->capture_default_str()
-      ->transform(strict_bool("eT"));
-  c->add_option("--horizontal-dissipation", h.horizontal_dissipation,
-                "scheme R: horizontal density dissipation eps4 in [0, 0.25] (0 = off)")
-      ->capture_default_str();
-  c->add_option("--smoothing", h.smoothing,
-                "low-density smoothing of u and T: default (R on, M off) | on | off")
-      ->capture_default_str();
-  c->add_option("--conservative-smoothing", h.conservative_smoothing,
-                "scheme R: the smoothing of u in momentum-conserving flux form (1/0; 0 = [RC])")
-      ->capture_default_str()
-      ->transform(strict_bool("conservative-smoothing"));
-  c->add_option("--renormalise-mass", h.renormalise_mass,
-                "scheme R: mass renormalisation of physics.md 4.4 (1/0)")
-      ->capture_default_str()
-      ->transform(strict_bool("renormalise-mass"));
-  c->add_option("--dissipation-at-walls", h.dissipation_at_walls,
-                "scheme R: density dissipation also at the wall faces (1/0; docs/hydro.md)")
-      ->capture_default_str()
-      ->transform(strict_bool("dissipation-at-walls"));
-  c->add_option("--compact-diffusion", h.compact_diffusion,
-                "scheme R: compact vertical viscous and heat fluxes instead of the wide stencil "
-                "(1/0; docs/hydro.md)")
-      ->capture_default_str()
-      ->transform(strict_bool("compact-diffusion"));
-  c->add_option("--ut-dissipation", h.ut_dissipation,
-                "scheme R: vertical fourth-difference dissipation eps4 of u and T in [0, 0.25] "
-                "(0 = off; docs/hydro.md)")
-      ->capture_default_str();
-  c->add_option("--t-sensor-dissipation", h.t_sensor_dissipation,
-                "scheme R: kappa2 in [0, 0.5] of the sensor-switched second-difference "
-                "dissipation of T (0 = off; docs/hydro.md)")
-      ->capture_default_str();
-  c->add_option("--threads", h.threads, "OpenMP threads over the columns of a 2-D/3-D grid")
-      ->capture_default_str()
-      ->transform(strict_integer<int>("threads", 1, max_threads));
-}
-
-/// The scheme-R controls (`--renormalise-mass`, `--dissipation-at-walls`,
-/// `--horizontal-dissipation`, `--compact-diffusion`, `--ut-dissipation`,
-/// `--t-sensor-dissipation`, `--conservative-smoothing`) mean nothing to scheme M; given
-/// with `--scheme M` they are refused rather than silently ignored.
+/// The scheme-R controls (the hydro table's entries flagged scheme_r: --horizontal-dissipation,
+/// --conservative-smoothing, --renormalise-mass, ...) mean nothing to scheme M; given with
+/// `--scheme M` they are refused rather than silently ignored.
 inline void refuse_reference_only_options(const CLI::App* c, const HydroOptions& h) {
   if (h.scheme != "M") return;
-  for (const std::string name :
-       {"renormalise-mass", "dissipation-at-walls", "horizontal-dissipation", "compact-diffusion",
-        "ut-dissipation", "t-sensor-dissipation", "conservative-smoothing"})
-    if (c->count("--" + name) > 0)
+  for_each_option(hydro_table(), [&](const auto& e) {
+    const std::string name = e.cli ? e.cli : "";
+    if (e.has(scheme_r) && c->count("--" + name) > 0)
       throw shaken::InvalidParameter(name, c->get_option("--" + name)->as<std::string>(),
                                      "only with --scheme R (scheme M has no such control)");
+  });
 }
 
 /// The text of an option as given (for messages).
@@ -215,31 +157,17 @@ struct CommandLine {
     app.require_subcommand(1);
 
     md_cmd = app.add_subcommand("md", "one event-driven MD run");
-    add_point_options(md_cmd, md, "output folder (default: out/md/<case>)");
-    md_cmd->add_option("--dim", md.dim, "particle dimension 1, 2 or 3")
-        ->capture_default_str()
-        ->transform(strict_integer<int>("dim", 1, 3));
-    md_cmd->add_option("--Lx", md.Lx, "box size along x (dim 2, 3)")->capture_default_str();
-    md_cmd->add_option("--Ly", md.Ly, "box size along y (dim 3)")->capture_default_str();
-    md_cmd->add_option("--ceiling", md.ceiling, "lab-frame ceiling height")->capture_default_str();
-    md_cmd->add_option("--bin", md.bin, "histogram bin width")->capture_default_str();
-    md_cmd->add_option("--restitution", md.restitution, "velocity | constant | elastic")
-        ->capture_default_str();
-    md_cmd->add_option("--queue", md.queue, "calendar | heap (heap: velocity law only)")
-        ->capture_default_str();
-    md_cmd->add_option("--collapse-speed", md.collapse_speed,
-                       "constant law: impacts slower than this are elastic, in [0, 1] (0 = no "
-                       "guard against inelastic collapse)")
-        ->capture_default_str();
+    add_table_options(md_cmd, md, point_table(), "output folder (default: out/md/<case>)");
+    add_table_options(md_cmd, md, md_table());
 
     hy_cmd = app.add_subcommand("hydro", "one granular-hydrodynamics run");
-    add_point_options(hy_cmd, hy, "output folder (default: out/hydro/<case>)");
-    add_hydro_options(hy_cmd, hy);
+    add_table_options(hy_cmd, hy, point_table(), "output folder (default: out/hydro/<case>)");
+    add_table_options(hy_cmd, hy, hydro_table());
 
     sw_cmd = app.add_subcommand("sweep", "continuum sweep over Gamma at fixed S");
-    add_point_options(sw_cmd, sw.point,
+    add_table_options(sw_cmd, sw.point, point_table(),
                       "output folder, one subfolder G<Gamma> per point (default: out/sweep/S<S>)");
-    add_hydro_options(sw_cmd, sw.point);
+    add_table_options(sw_cmd, sw.point, hydro_table());
     sw_cmd->add_option("--Gammas", sw.gammas, "list of Gamma values (not with --resume)")
         ->expected(1, -1);
     sw_cmd->add_option("--jobs", sw.jobs, "points run at once")
@@ -278,11 +206,7 @@ struct CommandLine {
         throw shaken::InvalidParameter("e", given_text(md_cmd, "e"),
                                        "only 1 with --restitution elastic");
       if (elastic) md.e = 1.0;  // what the run uses, so that run.json and the manifest say so
-      if (md.queue != "calendar" && md.restitution != "velocity")
-        throw shaken::InvalidParameter(
-            "queue", md.queue,
-            "only calendar with --restitution " + md.restitution +
-                " (only the velocity-dependent law runs on another queue)");
+      check_queue(md);  // options.hpp
       if (md.restitution != "constant" && md_cmd->count("--collapse-speed") > 0)
         throw shaken::InvalidParameter("collapse-speed", given_text(md_cmd, "collapse-speed"),
                                        "only with --restitution constant (the other laws "

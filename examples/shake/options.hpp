@@ -15,6 +15,7 @@
 #include <shaken/core/error.hpp>
 #include <shaken/core/shaking.hpp>
 
+#include "option_table.hpp"
 #include "study.hpp"
 
 namespace shake {
@@ -39,11 +40,7 @@ struct PointOptions {
                                      "exactly two of --S, --Gamma, --fstar");
     if (S && Gamma) return shaken::Shaking::from_S_Gamma(*S, *Gamma, H);
     if (Gamma && fstar) return shaken::Shaking::from_Gamma_fstar(*Gamma, *fstar, H);
-    // S and f*: Γ = f* sqrt(4π² S / H)
-    shaken::require_positive("S", *S);
-    shaken::require_positive("fstar", *fstar);
-    shaken::require_positive("H", H);
-    return shaken::Shaking::from_S_Gamma(*S, *fstar * std::sqrt(4.0 * M_PI * M_PI * *S / H), H);
+    return shaken::Shaking::from_S_fstar(*S, *fstar, H);
   }
 };
 
@@ -100,104 +97,142 @@ struct HydroOptions : PointOptions {
   int threads = 1;
 };
 
-// JSON form of the options (run.json), so that `--resume DIR` needs nothing else.
-// Only what determines the results is included; out/resume/checkpoint_seconds are not.
-namespace detail {
-inline nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
-inline std::optional<double> opt(const nlohmann::json& j) {
-  return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+// The option tables (option_table.hpp): the command line, run.json (so that `--resume DIR`
+// needs nothing else) and the manifest. Only what determines the results is in run.json;
+// out, resume, checkpoint-seconds and threads are not (no_json).
+/// Limits of the count options (docs/robustness.md): the protocol's as in Protocol::validate.
+inline constexpr int max_jobs = 1024;
+inline constexpr int max_threads = 256;
+
+/// Options of every point (md, hydro, sweep). --out's help is given at registration.
+inline const auto& point_table() {
+  constexpr auto u64_max = std::numeric_limits<std::uint64_t>::max();
+  static const auto table = std::make_tuple(
+      option("S", nullptr, SHAKE_MEMBER(S), "shaking strength S = Gamma A / sigma", no_default),
+      option("Gamma", nullptr, SHAKE_MEMBER(Gamma), "peak plate acceleration / g", no_default),
+      option("fstar", nullptr, SHAKE_MEMBER(fstar), "dimensionless frequency f sqrt(H/g)", no_default),
+      option("H", nullptr, SHAKE_MEMBER(H), "poured depth H / sigma (also the length in f*)"),
+      option("e", nullptr, SHAKE_MEMBER(e), "normal restitution coefficient, in (0, 1]", in_manifest),
+      option("transient", nullptr, SHAKE_MEMBER(protocol.transient), "transient cycles before sampling", 0,
+             0, max_transient_cycles),
+      option("cycles", nullptr, SHAKE_MEMBER(protocol.sampled), "sampled cycles", 0, 1, max_sampled_cycles),
+      option("phases", nullptr, SHAKE_MEMBER(protocol.phases), "samples per cycle", 0, 1, max_phases),
+      option("quick", nullptr, SHAKE_MEMBER(quick),
+             "short protocol: 20 sampled cycles after >= 30 transient cycles and >= 60 time units", is_flag),
+      option("out", nullptr, SHAKE_MEMBER(out), nullptr, no_json | no_default),
+      option("seed", nullptr, SHAKE_MEMBER(seed), "random seed", in_manifest, 0, u64_max),
+      option("resume", nullptr, SHAKE_MEMBER(resume), "continue the killed run in this folder",
+             no_json | no_default),
+      option("checkpoint-seconds", nullptr, SHAKE_MEMBER(checkpoint_seconds),
+             "wall seconds between checkpoints, in [0, 1e9] (0: at every cycle where one can be taken)", no_json));
+  return table;
 }
-/// An integer field: a JSON integer that fits `Int`. nlohmann's get<int> would convert 1e20
-/// or -1.5 with undefined behaviour and wrap 4294967299 to 3; those are refused.
-template <class Int>
-void get_integer(const nlohmann::json& j, const char* key, Int& out) {
-  const nlohmann::json& v = j.at(key);
-  if (v.is_number_unsigned() && std::in_range<Int>(v.get<std::uint64_t>())) {
-    out = static_cast<Int>(v.get<std::uint64_t>());
-  } else if (v.is_number_integer() && !v.is_number_unsigned() &&
-             std::in_range<Int>(v.get<std::int64_t>())) {
-    out = static_cast<Int>(v.get<std::int64_t>());
-  } else {
-    throw shaken::InvalidParameter(key, v.dump(),
-                                   "an integer in [" +
-                                       std::to_string(std::numeric_limits<Int>::min()) + ", " +
-                                       std::to_string(std::numeric_limits<Int>::max()) + "]");
-  }
+
+inline const auto& md_table() {
+  static const auto table = std::make_tuple(
+      option("dim", nullptr, SHAKE_MEMBER(dim), "particle dimension 1, 2 or 3", in_manifest, 1, 3),
+      option("Lx", nullptr, SHAKE_MEMBER(Lx), "box size along x (dim 2, 3)"),
+      option("Ly", nullptr, SHAKE_MEMBER(Ly), "box size along y (dim 3)"),
+      option("ceiling", nullptr, SHAKE_MEMBER(ceiling), "lab-frame ceiling height", in_manifest),
+      option("bin", nullptr, SHAKE_MEMBER(bin), "histogram bin width", in_manifest),
+      option("restitution", nullptr, SHAKE_MEMBER(restitution), "velocity | constant | elastic", in_manifest),
+      option("queue", nullptr, SHAKE_MEMBER(queue), "calendar | heap (heap: velocity law only)", in_manifest),
+      // the guard is part of the constant law only: null for the others (md_to_json); absent
+      // in an older run.json
+      option("collapse-speed", "collapse_speed", SHAKE_MEMBER(collapse_speed),
+             "constant law: impacts slower than this are elastic, in [0, 1] (0 = no guard against "
+             "inelastic collapse)",
+             in_manifest | nullable));
+  return table;
 }
-}  // namespace detail
+
+inline const auto& hydro_table() {
+  // Absent in run.json files written before these controls existed; those runs had them off.
+  const nlohmann::json off = false, zero = 0.0;
+  static const auto table = std::make_tuple(
+      option("grid-dim", "grid_dim", SHAKE_MEMBER(grid_dim), "grid dimension 1 (column), 2 or 3", in_manifest, 1, 3),
+      option("scheme", nullptr, SHAKE_MEMBER(scheme), "R (reference) or M (finite volume)", in_manifest),
+      option("Lx", nullptr, SHAKE_MEMBER(Lx), "box size along x"),
+      option("Ly", nullptr, SHAKE_MEMBER(Ly), "box size along y"),
+      option("Lz", nullptr, SHAKE_MEMBER(Lz), "plate-frame ceiling height", in_manifest),
+      option("dz", nullptr, SHAKE_MEMBER(dz), "vertical grid spacing", in_manifest),
+      option("dx", nullptr, SHAKE_MEMBER(dx), "horizontal grid spacing", in_manifest),
+      option("pressure-factor", "pressure_factor", SHAKE_MEMBER(pressure_factor), "two | one_plus_e", in_manifest),
+      option("transport", nullptr, SHAKE_MEMBER(transport), "reference | enskog_full", in_manifest),
+      option("eT", "e_T", SHAKE_MEMBER(e_T), "temperature-dependent restitution (1/0)", in_manifest),
+      option(nullptr, "lab_dz", SHAKE_MEMBER(lab_dz), nullptr),
+      option("horizontal-dissipation", "horizontal_dissipation", SHAKE_MEMBER(horizontal_dissipation),
+             "scheme R: horizontal density dissipation eps4 in [0, 0.25] (0 = off)", scheme_r),
+      option("smoothing", nullptr, SHAKE_MEMBER(smoothing),
+             "low-density smoothing of u and T: default (R on, M off) | on | off"),
+      option("conservative-smoothing", "conservative_smoothing", SHAKE_MEMBER(conservative_smoothing),
+             "scheme R: the smoothing of u in momentum-conserving flux form (1/0; 0 = [RC])", scheme_r, 0, 0, off),
+      option("renormalise-mass", "renormalise_mass", SHAKE_MEMBER(renormalise_mass),
+             "scheme R: mass renormalisation of physics.md 4.4 (1/0)", scheme_r),
+      option("dissipation-at-walls", "dissipation_at_walls", SHAKE_MEMBER(dissipation_at_walls),
+             "scheme R: density dissipation also at the wall faces (1/0; docs/hydro.md)", scheme_r),
+      option("compact-diffusion", "compact_diffusion", SHAKE_MEMBER(compact_diffusion),
+             "scheme R: compact vertical viscous and heat fluxes instead of the wide stencil (1/0; docs/hydro.md)",
+             scheme_r, 0, 0, off),
+      option("ut-dissipation", "ut_dissipation", SHAKE_MEMBER(ut_dissipation),
+             "scheme R: vertical fourth-difference dissipation eps4 of u and T in [0, 0.25] (0 = off; "
+             "docs/hydro.md)",
+             scheme_r, 0, 0, zero),
+      option("t-sensor-dissipation", "t_sensor_dissipation", SHAKE_MEMBER(t_sensor_dissipation),
+             "scheme R: kappa2 in [0, 0.5] of the sensor-switched second-difference dissipation of T (0 = off; "
+             "docs/hydro.md)",
+             scheme_r, 0, 0, zero),
+      option("threads", nullptr, SHAKE_MEMBER(threads), "OpenMP threads over the columns of a 2-D/3-D grid",
+             no_json, 1, max_threads));
+  return table;
+}
 
 inline void to_json(nlohmann::json& j, const PointOptions& o) {
-  j = {{"S", detail::opt(o.S)}, {"Gamma", detail::opt(o.Gamma)}, {"fstar", detail::opt(o.fstar)},
-       {"H", o.H}, {"e", o.e}, {"transient", o.protocol.transient}, {"cycles", o.protocol.sampled},
-       {"phases", o.protocol.phases}, {"quick", o.quick}, {"seed", o.seed}};
+  j = nlohmann::json::object();
+  table_to_json(j, o, point_table());
 }
-inline void from_json(const nlohmann::json& j, PointOptions& o) {
-  o.S = detail::opt(j.at("S"));
-  o.Gamma = detail::opt(j.at("Gamma"));
-  o.fstar = detail::opt(j.at("fstar"));
-  j.at("H").get_to(o.H);
-  j.at("e").get_to(o.e);
-  detail::get_integer(j, "transient", o.protocol.transient);
-  detail::get_integer(j, "cycles", o.protocol.sampled);
-  detail::get_integer(j, "phases", o.protocol.phases);
-  j.at("quick").get_to(o.quick);
-  detail::get_integer(j, "seed", o.seed);
-}
+inline void from_json(const nlohmann::json& j, PointOptions& o) { table_from_json(j, o, point_table()); }
 inline void to_json(nlohmann::json& j, const MdOptions& o) {
   to_json(j, static_cast<const PointOptions&>(o));
-  j.update({{"method", "md"}, {"dim", o.dim}, {"Lx", o.Lx}, {"Ly", o.Ly}, {"ceiling", o.ceiling},
-            {"bin", o.bin}, {"restitution", o.restitution}, {"queue", o.queue},
-            // the guard is part of the constant law only: null for the others
-            {"collapse_speed", o.restitution == "constant" ? nlohmann::json(o.collapse_speed)
-                                                           : nlohmann::json()}});
+  j["method"] = "md";
+  table_to_json(j, o, md_table());
+  if (o.restitution != "constant") j["collapse_speed"] = nullptr;
 }
 inline void from_json(const nlohmann::json& j, MdOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
-  detail::get_integer(j, "dim", o.dim);
-  j.at("Lx").get_to(o.Lx);
-  j.at("Ly").get_to(o.Ly);
-  j.at("ceiling").get_to(o.ceiling);
-  j.at("bin").get_to(o.bin);
-  j.at("restitution").get_to(o.restitution);
-  j.at("queue").get_to(o.queue);
-  // absent in an older run.json, null for the laws without a guard
-  const auto cs = j.find("collapse_speed");
-  o.collapse_speed = cs == j.end() || cs->is_null() ? MdOptions{}.collapse_speed : cs->get<double>();
+  table_from_json(j, o, md_table());
 }
 inline void to_json(nlohmann::json& j, const HydroOptions& o) {
   to_json(j, static_cast<const PointOptions&>(o));
-  j.update({{"method", "hydro"}, {"grid_dim", o.grid_dim}, {"scheme", o.scheme}, {"Lx", o.Lx},
-            {"Ly", o.Ly}, {"Lz", o.Lz}, {"dz", o.dz}, {"dx", o.dx},
-            {"pressure_factor", o.pressure_factor}, {"transport", o.transport}, {"e_T", o.e_T},
-            {"lab_dz", o.lab_dz}, {"horizontal_dissipation", o.horizontal_dissipation},
-            {"smoothing", o.smoothing}, {"conservative_smoothing", o.conservative_smoothing},
-            {"renormalise_mass", o.renormalise_mass},
-            {"dissipation_at_walls", o.dissipation_at_walls},
-            {"compact_diffusion", o.compact_diffusion}, {"ut_dissipation", o.ut_dissipation},
-            {"t_sensor_dissipation", o.t_sensor_dissipation}});
+  j["method"] = "hydro";
+  table_to_json(j, o, hydro_table());
 }
 inline void from_json(const nlohmann::json& j, HydroOptions& o) {
   from_json(j, static_cast<PointOptions&>(o));
-  detail::get_integer(j, "grid_dim", o.grid_dim);
-  j.at("scheme").get_to(o.scheme);
-  j.at("Lx").get_to(o.Lx);
-  j.at("Ly").get_to(o.Ly);
-  j.at("Lz").get_to(o.Lz);
-  j.at("dz").get_to(o.dz);
-  j.at("dx").get_to(o.dx);
-  j.at("pressure_factor").get_to(o.pressure_factor);
-  j.at("transport").get_to(o.transport);
-  j.at("e_T").get_to(o.e_T);
-  j.at("lab_dz").get_to(o.lab_dz);
-  j.at("horizontal_dissipation").get_to(o.horizontal_dissipation);
-  j.at("smoothing").get_to(o.smoothing);
-  j.at("renormalise_mass").get_to(o.renormalise_mass);
-  j.at("dissipation_at_walls").get_to(o.dissipation_at_walls);
-  // Absent in run.json files written before these controls existed; those runs had them off.
-  o.compact_diffusion = j.value("compact_diffusion", false);
-  o.ut_dissipation = j.value("ut_dissipation", 0.0);
-  o.t_sensor_dissipation = j.value("t_sensor_dissipation", 0.0);
-  o.conservative_smoothing = j.value("conservative_smoothing", false);
+  table_from_json(j, o, hydro_table());
+}
+
+/// The manifest's entries of a run's options (the point's and the method's, as in run.json).
+inline void options_to_manifest(nlohmann::json& m, const MdOptions& o) {
+  table_to_manifest(m, o, point_table());
+  table_to_manifest(m, o, md_table());
+  if (o.restitution != "constant") m["collapse_speed"] = nullptr;
+}
+inline void options_to_manifest(nlohmann::json& m, const HydroOptions& o) {
+  table_to_manifest(m, o, point_table());
+  table_to_manifest(m, o, hydro_table());
+}
+
+/// Only the velocity-dependent law runs on another queue than the calendar: the binary heap
+/// is the reference queue, instantiated with the production law only (each law x queue pair
+/// is one more instantiation of the simulator per dimension). Any other pair would run on
+/// the calendar queue while run.json and the manifest said heap, so it is refused, from the
+/// command line (CommandLine::finish) and from a resumed run's run.json alike.
+inline void check_queue(const MdOptions& o) {
+  if (o.queue != "calendar" && o.restitution != "velocity")
+    throw shaken::InvalidParameter("queue", o.queue,
+                                   "only calendar with --restitution " + o.restitution +
+                                       " (only the velocity-dependent law runs on another queue)");
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

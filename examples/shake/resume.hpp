@@ -215,6 +215,7 @@ inline MdOptions resolve_md_options(const MdOptions& given) {
     throw shaken::InvalidParameter("restitution", o.restitution, "velocity, constant or elastic");
   if (o.queue != "calendar" && o.queue != "heap")
     throw shaken::InvalidParameter("queue", o.queue, "calendar or heap");
+  check_queue(o);
   shaken::require_positive("bin", o.bin);
   shaken::require_range("collapse-speed", o.collapse_speed, 0.0, 1.0, shaken::Bounds::closed);
   return o;

@@ -88,6 +88,15 @@ foreach(_case "cycles;1e20;1;3;invalid parameter cycles = 1e\\+20: allowed an in
   file(WRITE ${_tmp}/json_${_name}/run.json "${_j}")
   shaken_cli_case(2 "${_regex}" md --resume ${_tmp}/json_${_name})
 endforeach()
+# --queue heap runs with the velocity-dependent law only: a run.json pairing it with another
+# law is refused like the command line (it ran on the calendar queue)
+string(REPLACE "CYCLES" "1" _j "${_md_json}")
+string(REPLACE "SEED" "1" _j "${_j}")
+string(REPLACE "DIM" "1" _j "${_j}")
+string(REPLACE "\"restitution\": \"velocity\", \"queue\": \"calendar\"" "\"restitution\": \"constant\", \"queue\": \"heap\"" _j "${_j}")
+file(MAKE_DIRECTORY ${_tmp}/json_heap)
+file(WRITE ${_tmp}/json_heap/run.json "${_j}")
+shaken_cli_case(2 "invalid parameter queue = heap: allowed only calendar with --restitution constant" md --resume ${_tmp}/json_heap)
 
 # Checkpoint and resume: a real signal to a real process, then --resume; the result
 # tables must be bit-identical to those of an uninterrupted run. The continuum cases run on
