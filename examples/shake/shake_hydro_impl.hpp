@@ -1,6 +1,7 @@
 #pragma once
 // `shake hydro`: one continuum run under the study protocol on a 1-D (column), 2-D or
-// 3-D grid with the 3-D Jenkins–Richman sphere model. Included by shake_hydro<D>.cpp (generated from shake_hydro_dim.cpp.in).
+// 3-D grid with the 3-D Jenkins–Richman sphere model. Included by shake_hydro<D>.cpp
+// (generated from shake_hydro_dim.cpp.in).
 //
 // Per sample: the horizontally averaged plate-frame profile; z_max from the plate-frame
 // ν on the native grid plus z_p(t_j) (physics.md §5.3); ν and T mapped to the lab grid
@@ -22,6 +23,7 @@
 #include <shaken/analysis/zmax.hpp>
 #include <shaken/core/layer.hpp>
 #include <shaken/hydro.hpp>
+#include <shaken/io/hydro_state.hpp>
 
 #include "output.hpp"
 #include "progress.hpp"
@@ -36,16 +38,11 @@ inline double column_mass_of(const HydroOptions& o) {
   return shaken::Layer<3>::from_poured_depth({o.Lx, o.Ly}, o.Lz, o.H).column_density();
 }
 
-template <int GD, class Scheme, class Stepper>
-nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
-  namespace fs = std::filesystem;
+/// The solver's parameters from the options.
+template <int GD, class Params>
+Params hydro_params_of(const HydroOptions& o, const shaken::Shaking& s) {
   namespace hy = shaken::hydro;
-  using Model = hy::model::Spheres;
-  using Solver = hy::Solver<GD, Model, Scheme, Stepper>;
-  const auto wall_start = std::chrono::steady_clock::now();
-
-  const shaken::Shaking s = o.shaking();
-  typename Solver::ParamsType p;
+  Params p;
   p.shaking = s;
   p.column_mass = column_mass_of(o);
   p.Lz = o.Lz;
@@ -74,27 +71,13 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   p.seed = o.seed;
   p.ft0 = -0.25;  // physics.md §4.6: a quarter period before a plate minimum
   p.threads = o.threads;
+  return p;
+}
 
-  const fs::path dir = o.out.empty() ? fs::path("out/hydro") / case_name(s.S, s.Gamma) : fs::path(o.out);
-  // The payload layout is part of the kind: "/2" added the per-sample horizontal r.m.s.
-  // series, "/3" the dominant lateral mode per sample.
-  // "/4": the payload carries the step count at the start of sampling and the diagnostic
-  // counters, so that a resumed run's manifest equals an uninterrupted run's
-  const std::string kind = "hydro/" + std::to_string(GD) + "/" + o.scheme + "/4";
-  std::uint64_t steps_at_sampling = 0;
-  const std::string fingerprint = nlohmann::json(o).dump();
-
-  Solver solver(p);
-  const auto& grid = solver.grid();
-  const shaken::analysis::UniformGrid plate_grid{grid.z0, grid.dz(), static_cast<std::size_t>(grid.nz())};
-  const shaken::analysis::UniformGrid lab_grid{
-      0.0, o.lab_dz, static_cast<std::size_t>(std::floor((o.Lz + 2.0 * s.amplitude) / o.lab_dz + 1e-9)) + 1};
-  std::vector<double> heights(lab_grid.n);
-  for (std::size_t k = 0; k < lab_grid.n; ++k) heights[k] = lab_grid.z(k);
-  StudyRecorder rec(o.protocol, heights);
-
-  std::int64_t cycles_done = 0;
-  double wall_before = 0.0;
+template <int GD, class Scheme, class Stepper>
+class HydroRun {
+  using Solver = shaken::hydro::Solver<GD, shaken::hydro::model::Spheres, Scheme, Stepper>;
+  using Clock = std::chrono::steady_clock;
   // Column-mode check (physics.md §4.7), per sample j: rms_max = the largest horizontal
   // r.m.s. of n relative to the horizontal mean over the layer (heights with ν̄ >= 0.05),
   // z_rms_max its plate-frame height, rms_layer = Σ_k rms_k / Σ_k n̄_k (the mass-weighted
@@ -103,224 +86,256 @@ nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
   // NaN when rms_max is NaN). Written to horizontal_rms.csv.
   // The series, in the column order of the CSV (ft follows j) and of the checkpoint.
   enum Series { s_j, s_rms_max, s_z, s_layer, s_kx, s_ky, s_share, n_series };
-  static constexpr const char* series_names[n_series] = {"j",         "rms_max", "z_rms_max", "rms_layer",
-                                                         "mode_kx",   "mode_ky", "mode_share"};
-  std::array<std::vector<double>, n_series> lateral;
-  if (!o.resume.empty()) {
-    const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir), kind, fingerprint);
-    shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir).string());
-    typename Solver::StateType st = solver.state();
-    for (auto& f : st.fields) {
-      const auto v = r.get_vector<double>();
-      f.assign(v.begin(), v.end());
-    }
-    st.time = r.get<double>();
-    st.dt = r.get<double>();
-    st.steps = r.get<std::uint64_t>();
-    st.mass_target = r.get<double>();
-    st.plate_stress_integral = r.get<double>();
-    st.ceiling_stress_integral = r.get<double>();
-    st.stress_time = r.get<double>();
-    cycles_done = r.get<std::int64_t>();
-    wall_before = r.get<double>();
-    steps_at_sampling = r.get<std::uint64_t>();
-    hy::Diagnostics dg;  // the counters the manifest reports
-    dg.max_abs_mass_correction = r.get<double>();
-    dg.last_mass_correction = r.get<double>();
-    dg.negative_T = r.get<hy::Event>();
-    dg.density_floor = r.get<hy::Event>();
-    for (auto& v : lateral) v = r.get_vector<double>();
-    rec.load(r);
-    // the state is checked as strictly as a new one, and its clock against its cycle
-    restore_checked(dir, st.time, static_cast<double>(cycles_done) / s.frequency,
-                    [&] { solver.restore(st); });
-    auto& d = solver.engine().diagnostics();
-    d.max_abs_mass_correction = dg.max_abs_mass_correction;
-    d.last_mass_correction = dg.last_mass_correction;
-    d.negative_T = dg.negative_T;
-    d.density_floor = dg.density_floor;
-  } else {
-    fs::create_directories(dir);
-    write_json(dir / "run.json", nlohmann::json(o));
+  static constexpr const char* series_names[n_series] = {"j",       "rms_max", "z_rms_max", "rms_layer",
+                                                         "mode_kx", "mode_ky", "mode_share"};
+
+ public:
+  explicit HydroRun(const HydroOptions& o)
+      : o_(o), s_(o.shaking()), p_(hydro_params_of<GD, typename Solver::ParamsType>(o, s_)),
+        dir_(o.out.empty() ? std::filesystem::path("out/hydro") / case_name(s_.S, s_.Gamma)
+                           : std::filesystem::path(o.out)),
+        // The payload layout is part of the kind: "/2" added the per-sample horizontal
+        // r.m.s. series, "/3" the dominant lateral mode per sample, "/4" the step count at
+        // the start of sampling and the diagnostic counters (so that a resumed run's
+        // manifest equals an uninterrupted run's).
+        kind_("hydro/" + std::to_string(GD) + "/" + o.scheme + "/4"), fingerprint_(nlohmann::json(o).dump()),
+        solver_(p_), plate_grid_{solver_.grid().z0, solver_.grid().dz(), static_cast<std::size_t>(solver_.grid().nz())},
+        lab_grid_{0.0, o.lab_dz,
+                  static_cast<std::size_t>(std::floor((o.Lz + 2.0 * s_.amplitude) / o.lab_dz + 1e-9)) + 1},
+        heights_(heights_of(lab_grid_)), rec_(o.protocol, heights_) {}
+
+  nlohmann::json run(bool show_progress) {
+    start_or_resume();
+    run_cycles(show_progress);
+    nlohmann::json m = manifest();
+    m["summary"] = write_run_tables(dir_, profiles(), rec_, s_);
+    m["wall_time_s"] = wall_seconds();
+    write_json(dir_ / "manifest.json", m);
+    std::error_code ec;
+    std::filesystem::remove(checkpoint_path(dir_), ec);
+    if (show_progress) report(m);
+    return m;
   }
-  auto checkpoint_payload = [&] {
+
+ private:
+  static std::vector<double> heights_of(const shaken::analysis::UniformGrid& g) {
+    std::vector<double> h(g.n);
+    for (std::size_t k = 0; k < g.n; ++k) h[k] = g.z(k);
+    return h;
+  }
+  double wall_seconds() const {
+    return wall_before_ + std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  }
+
+  void start_or_resume() {
+    if (o_.resume.empty()) {
+      std::filesystem::create_directories(dir_);
+      write_json(dir_ / "run.json", nlohmann::json(o_));
+      return;
+    }
+    const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir_), kind_, fingerprint_);
+    shaken::io::BinaryReader r(ck.payload, checkpoint_path(dir_).string());
+    typename Solver::StateType st = solver_.state();
+    shaken::io::get_hydro_state(r, st);
+    cycles_done_ = r.get<std::int64_t>();
+    wall_before_ = r.get<double>();
+    steps_at_sampling_ = r.get<std::uint64_t>();
+    shaken::hydro::Diagnostics dg;  // the counters the manifest reports
+    shaken::io::get_hydro_counters(r, dg);
+    for (auto& v : lateral_) v = r.get_vector<double>();
+    rec_.load(r);
+    // the state is checked as strictly as a new one, and its clock against its cycle
+    restore_checked(dir_, st.time, static_cast<double>(cycles_done_) / s_.frequency,
+                    [&] { solver_.restore(st); });
+    shaken::io::copy_hydro_counters(dg, solver_.engine().diagnostics());
+  }
+  std::string checkpoint_payload() const {
     shaken::io::BinaryWriter w;
-    const auto& st = solver.state();
-    for (const auto& f : st.fields) w.put(std::vector<double>(f.begin(), f.end()));
-    w.put(st.time);
-    w.put(st.dt);
-    w.put(st.steps);
-    w.put(st.mass_target);
-    w.put(st.plate_stress_integral);
-    w.put(st.ceiling_stress_integral);
-    w.put(st.stress_time);
-    w.put(cycles_done);
-    w.put(wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
-    w.put(steps_at_sampling);
-    const auto& d = solver.diagnostics();
-    w.put(d.max_abs_mass_correction);
-    w.put(d.last_mass_correction);
-    w.put(d.negative_T);
-    w.put(d.density_floor);
-    for (const auto& v : lateral) w.put(v);
-    rec.save(w);
+    shaken::io::put_hydro_state(w, solver_.state());
+    w.put(cycles_done_);
+    w.put(wall_seconds());
+    w.put(steps_at_sampling_);
+    shaken::io::put_hydro_counters(w, solver_.diagnostics());
+    for (const auto& v : lateral_) w.put(v);
+    rec_.save(w);
     return w.take();
-  };
-  auto write_checkpoint = [&](std::string payload) {
-    shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, std::move(payload)});
-  };
-  // The state at the last cycle end, kept in memory: a stop signal in the middle of a long
-  // cycle, or a stall, writes it (resume.hpp).
-  LastGood last_good(o.resume.empty() ? -1 : cycles_done);
-  StopGrace grace;  // a signal waits for the cycle's end at most StopGrace::seconds
-  auto advance = [&](double t) {
+  }
+  void write_checkpoint(std::string payload) const {
+    shaken::io::write_checkpoint(checkpoint_path(dir_), {kind_, fingerprint_, std::move(payload)});
+  }
+
+  template <class Write>
+  void advance(double t, LastGood& last_good, StopGrace& grace, const Write& write) {
     try {
-      if (!solver.advance_to(t, [&] { return grace.expired(); }))
-        throw Interrupted(Interrupted::MidCycle{},
-                          last_good.write(write_checkpoint, dir, LastGood::continue_with(dir)));
+      if (!solver_.advance_to(t, [&] { return grace.expired(); }))
+        throw Interrupted(Interrupted::MidCycle{}, last_good.write(write, dir_, LastGood::continue_with(dir_)));
     } catch (const shaken::Stalled& e) {
-      throw shaken::Stalled(std::string(e.what()) + "; " +
-                            last_good.write(write_checkpoint, dir, LastGood::replays(dir)));
-    } catch (const hy::SolverFault& e) {
+      throw shaken::Stalled(std::string(e.what()) + "; " + last_good.write(write, dir_, LastGood::replays(dir_)));
+    } catch (const shaken::hydro::SolverFault& e) {
       // The one known cause on a grid finer than the paper's 0.25, the production 0.125 among
       // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that
       // only the wall closure damps.
-      const bool hint = o.scheme == "R" && o.dz < 0.25 && !o.dissipation_at_walls;
+      const bool hint = o_.scheme == "R" && o_.dz < 0.25 && !o_.dissipation_at_walls;
       throw std::runtime_error(
           std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
-          (fs::exists(checkpoint_path(dir)) ? checkpoint_path(dir).string() : "none") + ")" +
+          (std::filesystem::exists(checkpoint_path(dir_)) ? checkpoint_path(dir_).string() : "none") + ")" +
           (hint ? "; scheme R on grids finer than dz = 0.25 needs --dissipation-at-walls 1 "
                   "at low Gamma (docs/hydro.md, known open problems)"
                 : ""));
     }
-  };
-
-  install_stop_handlers();
-  const std::int64_t total = o.protocol.transient + o.protocol.sampled;
-  const std::size_t n_samples = o.protocol.samples();
-  std::size_t next_sample = rec.zmax().size();
-  Progress bar("hydro " + case_name(s.S, s.Gamma), static_cast<double>(total), show_progress);
-  auto last_checkpoint = std::chrono::steady_clock::now();
-  for (std::int64_t c = cycles_done + 1; c <= total; ++c) {
-    const double t_end = static_cast<double>(c) / s.frequency;
-    for (; next_sample < n_samples && o.protocol.sample_time(next_sample, s.frequency) <= t_end; ++next_sample) {
-      const double t = o.protocol.sample_time(next_sample, s.frequency);
-      advance(t);
-      if (next_sample == 0) {
-        solver.reset_stress_average();  // §6.11: stresses averaged over the sampled cycles
-        steps_at_sampling = solver.steps();
-      }
-      const auto h = solver.profile();
-      const double zmax = shaken::analysis::height_of_maximum(plate_grid, h.nu) + h.plate_z;
-      const auto nu_lab = shaken::analysis::to_lab_frame(plate_grid, h.nu, h.plate_z, lab_grid);
-      const auto n_lab = shaken::analysis::to_lab_frame(plate_grid, h.n, h.plate_z, lab_grid);
-      const auto T_lab = shaken::analysis::to_lab_frame(plate_grid, h.T, h.plate_z, lab_grid);
-      rec.add_sample(next_sample, nu_lab, zmax, h.plate_z);
-      if constexpr (GD > 1) {
-        const std::span<const double> n_field(solver.state().fields[0].data(), grid.size());
-        const auto spread = shaken::analysis::lateral_spread(n_field, grid.columns(), plate_grid, h.n, h.nu);
-        shaken::analysis::LateralMode mode{-1, -1, std::numeric_limits<double>::quiet_NaN()};
-        if (!std::isnan(spread.rms_max))
-          mode = shaken::analysis::dominant_mode(n_field, static_cast<std::size_t>(grid.count[0]),
-                                                 GD == 3 ? static_cast<std::size_t>(grid.count[1]) : 1,
-                                                 plate_grid.n, spread.k_rms_max);
-        const double row[n_series] = {static_cast<double>(next_sample), spread.rms_max, spread.z_rms_max,
-                                      spread.rms_layer, static_cast<double>(mode.kx), static_cast<double>(mode.ky),
-                                      mode.share};
-        for (int c = 0; c < n_series; ++c) lateral[c].push_back(row[c]);
-      }
-      rec.add_field(next_sample, "T", T_lab, n_lab);
-    }
-    advance(t_end);
-    cycles_done = c;
-    bar.update(static_cast<double>(c));
-    const bool stop = stop_requested();
-    if (stop || (c < total && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >
-                                  o.checkpoint_seconds)) {
-      write_checkpoint(checkpoint_payload());
-      last_good.written(c);
-      last_checkpoint = std::chrono::steady_clock::now();
-      if (stop) throw Interrupted(dir.string());
-    } else if (c < total && last_good.due()) {
-      last_good.keep(c, checkpoint_payload());
-    }
-  }
-  bar.finish();
-
-  RunProfiles prof;
-  prof.z = heights;
-  prof.nu = rec.nu().mean();
-  prof.T = rec.field("T").mean();
-  mask_temperature(prof.T, prof.nu);
-  for (int ph = 0; ph < o.protocol.phases; ++ph) {
-    prof.nu_phase.push_back(rec.nu().mean(ph));
-    auto T = rec.field("T").mean(ph);
-    mask_temperature(T, prof.nu_phase.back());
-    prof.T_phase.push_back(T);
   }
 
-  nlohmann::json m = base_manifest("hydro", s, o.protocol);
-  const auto stress = solver.stress_average();
-  const auto& dg = solver.diagnostics();
-  m["grid_dim"] = GD;
-  m["scheme"] = o.scheme;
-  m["column_mass"] = p.column_mass;
-  m["Lz"] = o.Lz;
-  m["dz"] = o.dz;
-  m["dx"] = o.dx;
-  m["e"] = o.e;
-  m["pressure_factor"] = o.pressure_factor;
-  m["transport"] = o.transport;
-  m["e_T"] = o.e_T;
-  m["seed"] = o.seed;
-  m["steps"] = solver.steps();
-  m["steps_per_cycle_sampled"] =
-      static_cast<double>(solver.steps() - steps_at_sampling) / o.protocol.sampled;
-  m["checks"] = {
-      {"stress_balance_over_weight", (stress.plate - stress.ceiling) / p.column_mass},
-      {"column_mass_relative_error", (solver.column_mass() - p.column_mass) / p.column_mass},
-      {"max_abs_mass_correction", dg.max_abs_mass_correction},
-      {"negative_T_steps", dg.negative_T.count},
-      {"density_floor_hits", dg.density_floor.count}};
-  if constexpr (GD > 1) {
+  /// Sample j, the solver at its time.
+  void sample(std::size_t j) {
+    const auto& grid = solver_.grid();
+    const auto h = solver_.profile();
+    const double zmax = shaken::analysis::height_of_maximum(plate_grid_, h.nu) + h.plate_z;
+    const auto nu_lab = shaken::analysis::to_lab_frame(plate_grid_, h.nu, h.plate_z, lab_grid_);
+    const auto n_lab = shaken::analysis::to_lab_frame(plate_grid_, h.n, h.plate_z, lab_grid_);
+    const auto T_lab = shaken::analysis::to_lab_frame(plate_grid_, h.T, h.plate_z, lab_grid_);
+    rec_.add_sample(j, nu_lab, zmax, h.plate_z);
+    if constexpr (GD > 1) {
+      const std::span<const double> n_field(solver_.state().fields[0].data(), grid.size());
+      const auto spread = shaken::analysis::lateral_spread(n_field, grid.columns(), plate_grid_, h.n, h.nu);
+      shaken::analysis::LateralMode mode{-1, -1, std::numeric_limits<double>::quiet_NaN()};
+      if (!std::isnan(spread.rms_max))
+        mode = shaken::analysis::dominant_mode(n_field, static_cast<std::size_t>(grid.count[0]),
+                                               GD == 3 ? static_cast<std::size_t>(grid.count[1]) : 1,
+                                               plate_grid_.n, spread.k_rms_max);
+      const double row[n_series] = {static_cast<double>(j), spread.rms_max, spread.z_rms_max,
+                                    spread.rms_layer,       static_cast<double>(mode.kx),
+                                    static_cast<double>(mode.ky), mode.share};
+      for (int c = 0; c < n_series; ++c) lateral_[c].push_back(row[c]);
+    }
+    rec_.add_field(j, "T", T_lab, n_lab);
+  }
+
+  void run_cycles(bool show_progress) {
+    install_stop_handlers();
+    const std::int64_t total = o_.protocol.transient + o_.protocol.sampled;
+    const std::size_t n_samples = o_.protocol.samples();
+    std::size_t next_sample = rec_.zmax().size();
+    Progress bar("hydro " + case_name(s_.S, s_.Gamma), static_cast<double>(total), show_progress);
+    auto last_checkpoint = Clock::now();
+    const auto write = [this](std::string payload) { write_checkpoint(std::move(payload)); };
+    // The state at the last cycle end, kept in memory: a stop signal in the middle of a long
+    // cycle, or a stall, writes it (resume.hpp).
+    LastGood last_good(o_.resume.empty() ? -1 : cycles_done_);
+    StopGrace grace;  // a signal waits for the cycle's end at most StopGrace::seconds
+    for (std::int64_t c = cycles_done_ + 1; c <= total; ++c) {
+      const double t_end = static_cast<double>(c) / s_.frequency;
+      for (; next_sample < n_samples && o_.protocol.sample_time(next_sample, s_.frequency) <= t_end; ++next_sample) {
+        advance(o_.protocol.sample_time(next_sample, s_.frequency), last_good, grace, write);
+        if (next_sample == 0) {
+          solver_.reset_stress_average();  // §6.11: stresses averaged over the sampled cycles
+          steps_at_sampling_ = solver_.steps();
+        }
+        sample(next_sample);
+      }
+      advance(t_end, last_good, grace, write);
+      cycles_done_ = c;
+      bar.update(static_cast<double>(c));
+      const bool stop = stop_requested();
+      if (stop || (c < total && std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >
+                                    o_.checkpoint_seconds)) {
+        write_checkpoint(checkpoint_payload());
+        last_good.written(c);
+        last_checkpoint = Clock::now();
+        if (stop) throw Interrupted(dir_.string());
+      } else if (c < total && last_good.due()) {
+        last_good.keep(c, checkpoint_payload());
+      }
+    }
+    bar.finish();
+  }
+
+  RunProfiles profiles() const {
+    RunProfiles prof;
+    prof.z = heights_;
+    prof.nu = rec_.nu().mean();
+    prof.T = rec_.field("T").mean();
+    mask_temperature(prof.T, prof.nu);
+    for (int ph = 0; ph < o_.protocol.phases; ++ph) {
+      prof.nu_phase.push_back(rec_.nu().mean(ph));
+      auto T = rec_.field("T").mean(ph);
+      mask_temperature(T, prof.nu_phase.back());
+      prof.T_phase.push_back(T);
+    }
+    return prof;
+  }
+
+  nlohmann::json manifest() const {
+    nlohmann::json m = base_manifest("hydro", s_, o_.protocol);
+    const auto stress = solver_.stress_average();
+    const auto& dg = solver_.diagnostics();
+    // grid_dim, scheme, Lz, dz, dx, e, pressure_factor, transport, e_T, seed
+    options_to_manifest(m, o_);
+    m["column_mass"] = p_.column_mass;
+    m["steps"] = solver_.steps();
+    m["steps_per_cycle_sampled"] = static_cast<double>(solver_.steps() - steps_at_sampling_) / o_.protocol.sampled;
+    m["checks"] = {{"stress_balance_over_weight", (stress.plate - stress.ceiling) / p_.column_mass},
+                   {"column_mass_relative_error", (solver_.column_mass() - p_.column_mass) / p_.column_mass},
+                   {"max_abs_mass_correction", dg.max_abs_mass_correction},
+                   {"negative_T_steps", dg.negative_T.count},
+                   {"density_floor_hits", dg.density_floor.count}};
+    if constexpr (GD > 1) m["horizontal_rms_nu"] = write_horizontal_rms();
+    return m;
+  }
+  nlohmann::json write_horizontal_rms() const {
     shaken::io::Table t;
     std::vector<double> ft;
-    for (double j : lateral[s_j]) ft.push_back(o.protocol.transient + j / o.protocol.phases);
-    t.add(series_names[s_j], lateral[s_j]);
+    for (double j : lateral_[s_j]) ft.push_back(o_.protocol.transient + j / o_.protocol.phases);
+    t.add(series_names[s_j], lateral_[s_j]);
     t.add("ft", ft);
-    for (int c = s_j + 1; c < n_series; ++c) t.add(series_names[c], lateral[c]);
-    shaken::io::write_csv(dir / "horizontal_rms.csv", t);
+    for (int c = s_j + 1; c < n_series; ++c) t.add(series_names[c], lateral_[c]);
+    shaken::io::write_csv(dir_ / "horizontal_rms.csv", t);
     const auto last_cycle = [&](const std::vector<double>& v) {
-      const std::size_t n = std::min<std::size_t>(v.size(), static_cast<std::size_t>(o.protocol.phases));
+      const std::size_t n = std::min<std::size_t>(v.size(), static_cast<std::size_t>(o_.protocol.phases));
       return series_stat(v.end() - static_cast<std::ptrdiff_t>(n), v.end(), true);
     };
-    m["horizontal_rms_nu"] = {
-        {"definition",
-         "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k rms_xy(n_k) / "
-         "sum_k mean_xy(n_k); mode_kx, mode_ky, mode_share: the horizontal Fourier mode of n holding the largest share "
-         "of its lateral variance at z_rms_max; per sample, series in horizontal_rms.csv"},
-        {"max_over_samples", series_stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), true)},
-        {"mean_over_samples", series_stat(lateral[s_rms_max].begin(), lateral[s_rms_max].end(), false)},
-        {"max_last_cycle", last_cycle(lateral[s_rms_max])},
-        {"layer_mean_over_samples", series_stat(lateral[s_layer].begin(), lateral[s_layer].end(), false)},
-        {"layer_max_last_cycle", last_cycle(lateral[s_layer])}};
+    const auto& rms = lateral_[s_rms_max];
+    const auto& layer = lateral_[s_layer];
+    return {{"definition",
+             "rms_max: max over heights with mean nu >= 0.05 of rms_xy(n)/mean_xy(n) (none: empty); rms_layer: sum_k "
+             "rms_xy(n_k) / sum_k mean_xy(n_k); mode_kx, mode_ky, mode_share: the horizontal Fourier mode of n holding "
+             "the largest share of its lateral variance at z_rms_max; per sample, series in horizontal_rms.csv"},
+            {"max_over_samples", series_stat(rms.begin(), rms.end(), true)},
+            {"mean_over_samples", series_stat(rms.begin(), rms.end(), false)},
+            {"max_last_cycle", last_cycle(rms)},
+            {"layer_mean_over_samples", series_stat(layer.begin(), layer.end(), false)},
+            {"layer_max_last_cycle", last_cycle(layer)}};
   }
-  m["summary"] = write_run_tables(dir, prof, rec, s);
-  m["wall_time_s"] = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  write_json(dir / "manifest.json", m);
-  std::error_code ec;
-  fs::remove(checkpoint_path(dir), ec);
-  if (show_progress)
+  void report(const nlohmann::json& m) const {
     std::fprintf(stderr,
                  "shake hydro: %s: %llu steps, z_max = %.2f +- %.2f, stress/weight = %.4f, %.0f s "
                  "(%.3g cell updates/s) -> %s\n",
-                 case_name(s.S, s.Gamma).c_str(), static_cast<unsigned long long>(solver.steps()),
+                 case_name(s_.S, s_.Gamma).c_str(), static_cast<unsigned long long>(solver_.steps()),
                  m["summary"]["zmax_mean"].get<double>(), m["summary"]["zmax_std"].get<double>(),
                  m["checks"]["stress_balance_over_weight"].get<double>(), m["wall_time_s"].get<double>(),
-                 static_cast<double>(solver.steps()) * static_cast<double>(grid.size()) /
+                 static_cast<double>(solver_.steps()) * static_cast<double>(solver_.grid().size()) /
                      std::max(1e-9, m["wall_time_s"].get<double>()),
-                 dir.c_str());
-  return m;
+                 dir_.c_str());
+  }
+
+  const Clock::time_point wall_start_ = Clock::now();
+  const HydroOptions o_;
+  const shaken::Shaking s_;
+  const typename Solver::ParamsType p_;
+  const std::filesystem::path dir_;
+  const std::string kind_, fingerprint_;
+  Solver solver_;
+  const shaken::analysis::UniformGrid plate_grid_, lab_grid_;
+  const std::vector<double> heights_;
+  StudyRecorder rec_;
+  std::int64_t cycles_done_ = 0;
+  double wall_before_ = 0.0;
+  std::uint64_t steps_at_sampling_ = 0;
+  std::array<std::vector<double>, n_series> lateral_;
+};
+
+template <int GD, class Scheme, class Stepper>
+nlohmann::json run_hydro_impl(const HydroOptions& o, bool show_progress) {
+  return HydroRun<GD, Scheme, Stepper>(o).run(show_progress);
 }
 
 }  // namespace shake
