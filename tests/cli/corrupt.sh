@@ -4,11 +4,11 @@
 # checkpoint file is left as it was.
 set -u
 shake=$1; work=$2
+. "$(dirname "$0")/signal_at_checkpoint.sh"
 rm -rf "$work"; mkdir -p "$work"
 "$shake" hydro --S 8 --Gamma 56.5 --transient 30 --cycles 20 --checkpoint-seconds 0 --out "$work/a" >/dev/null 2>&1 &
 pid=$!
-while [ ! -f "$work/a/checkpoint.bin" ]; do sleep 0.01; done
-kill -TERM $pid; wait $pid
+signal_at_checkpoint $pid TERM "$work/a/checkpoint.bin"
 cp -r "$work/a" "$work/b"
 # (1) flip one byte in the middle of the checkpoint
 size=$(stat -c %s "$work/a/checkpoint.bin")

@@ -4,18 +4,13 @@
 # manifest but for the wall time.
 set -u
 shake=$1; sig=$2; work=$3; shift 3
+. "$(dirname "$0")/signal_at_checkpoint.sh"
 rm -rf "$work"; mkdir -p "$work"
 "$shake" "$@" --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; exit 1; }
 "$shake" "$@" --checkpoint-seconds 0 --out "$work/cut" >"$work/cut.log" 2>&1 &
 pid=$!
 # Kill once the first checkpoint exists (the run is then mid-way).
-i=0
-while [ ! -f "$work/cut/checkpoint.bin" ]; do
-  i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
-  sleep 0.01
-done
-kill -"$sig" $pid
-wait $pid; rc=$?
+signal_at_checkpoint $pid "$sig" "$work/cut/checkpoint.bin"
 cat "$work/cut.log"
 if [ -f "$work/cut/manifest.json" ]; then echo "the run finished before the signal arrived"; exit 1; fi
 [ "$rc" -eq 130 ] || { echo "interrupted run exited with $rc, expected 130"; exit 1; }

@@ -5,16 +5,12 @@
 # temporary of a live process is left alone.
 set -u
 shake=$1; work=$2
+. "$(dirname "$0")/signal_at_checkpoint.sh"
 rm -rf "$work"; mkdir -p "$work"
 "$shake" hydro --S 8 --Gamma 5 --Lz 20 --dz 0.25 --transient 20 --cycles 10 --checkpoint-seconds 0 \
   --out "$work/a" >"$work/a.log" 2>&1 &
 pid=$!
-i=0
-while [ ! -f "$work/a/checkpoint.bin" ]; do
-  i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
-  sleep 0.01
-done
-kill -TERM $pid; wait $pid; rc=$?
+signal_at_checkpoint $pid TERM "$work/a/checkpoint.bin"
 [ $rc -eq 130 ] || { cat "$work/a.log"; echo "stopped run exited with $rc, expected 130"; exit 1; }
 sh -c 'exit 0' & dead=$!; wait $dead   # a pid whose process has ended
 kill -0 $dead 2>/dev/null && { echo "pid $dead was reused at once; rerun the test"; exit 1; }

@@ -5,6 +5,7 @@
 # tables bit-identical to those of an uninterrupted sweep.
 set -u
 shake=$1; work=$2
+. "$(dirname "$0")/signal_at_checkpoint.sh"
 rm -rf "$work"; mkdir -p "$work"
 small="--S 8 --Lz 20 --dz 0.25"
 "$shake" sweep $small --Gammas 5.68 5.680001 --transient 1 --cycles 1 --out "$work/names" \
@@ -17,12 +18,7 @@ args="sweep $small --Gammas 5 6 --transient 30 --cycles 10 --jobs 1"
 "$shake" $args --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; exit 1; }
 "$shake" $args --checkpoint-seconds 0 --out "$work/cut" >"$work/cut.log" 2>&1 &
 pid=$!
-i=0
-while [ -z "$(ls "$work"/cut/G*/checkpoint.bin 2>/dev/null)" ]; do
-  i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
-  sleep 0.01
-done
-kill -TERM $pid; wait $pid; rc=$?
+signal_at_checkpoint $pid TERM "$work/cut/G*/checkpoint.bin"
 cat "$work/cut.log"
 [ $rc -eq 130 ] || { echo "stopped sweep exited with $rc, expected 130"; exit 1; }
 "$shake" sweep --resume "$work/cut" || { echo "sweep --resume failed"; exit 1; }

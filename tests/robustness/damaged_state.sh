@@ -6,6 +6,7 @@
 set -u
 shake=$1; work=$2
 here=$(dirname "$0")
+. "$here/../cli/signal_at_checkpoint.sh"
 rm -rf "$work"; mkdir -p "$work"
 # A checkpoint of a real run: the reference layer, stopped by SIGTERM once its first
 # checkpoint exists (it checkpoints at every synchronised cycle end; 200 cycles take
@@ -13,12 +14,7 @@ rm -rf "$work"; mkdir -p "$work"
 "$shake" md --S 8 --Gamma 28.3 --transient 100 --cycles 100 --checkpoint-seconds 0 \
   --out "$work/run" >"$work/run.log" 2>&1 &
 pid=$!
-i=0
-while [ ! -f "$work/run/checkpoint.bin" ]; do
-  i=$((i + 1)); [ $i -gt 6000 ] && { echo "no checkpoint appeared"; kill -9 $pid; exit 1; }
-  sleep 0.01
-done
-kill -TERM $pid; wait $pid; rc=$?
+signal_at_checkpoint $pid TERM "$work/run/checkpoint.bin"
 [ "$rc" -eq 130 ] || { cat "$work/run.log"; echo "the interrupted run exited with $rc"; exit 1; }
 for edit in nan time overlap below; do
   case $edit in
