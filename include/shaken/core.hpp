@@ -5,4 +5,5 @@
 #include "shaken/core/layer.hpp"
 #include "shaken/core/plate.hpp"
 #include "shaken/core/shaking.hpp"
+#include "shaken/core/stall.hpp"
 #include "shaken/core/vec.hpp"
