@@ -155,17 +155,13 @@ std::string fmt(double v, const char* f = "%.3f") {
 
 }  // namespace
 
-int run_reproduce(const ReproduceOptions& o) {
-  const fs::path root = o.out;
-  prepare_run_folder(root, true);  // an existing folder is reused: its point folders are replaced
-  const Protocol paper{};
-  std::vector<Task> tasks;
-  std::vector<CaseResult> cases;
-  for (double S : {8.0, 50.0})
-    for (double G : paper_gammas) cases.push_back({S, G, {}, {}, {}, false});
+namespace {
 
-  // Continuum: every sweep point (the four paper values of Γ are among them; their
-  // folders are linked as hydro/<case> for Figs. 1-2).
+/// The runs of a reproduction: every continuum sweep point (the four paper values of Γ are
+/// among them; their folders are linked as hydro/<case> for Figs. 1-2), and the MD cases.
+std::vector<Task> reproduce_tasks(const ReproduceOptions& o, const fs::path& root,
+                                  const std::vector<CaseResult>& cases) {
+  std::vector<Task> tasks;
   if (o.hydro || o.sweeps) {
     for (double S : {8.0, 50.0})
       for (double G : sweep_gammas) {
@@ -195,13 +191,11 @@ int run_reproduce(const ReproduceOptions& o) {
                        [m] { fs::remove_all(m.out); return run_md(m, false); }});
     }
   }
-  const auto start = std::chrono::steady_clock::now();
-  if (o.analyse_only) tasks.clear();
-  run_tasks(std::move(tasks), o.jobs,
-            "<point folder> in " + root.string() + " with shake md/hydro (a rerun of reproduce starts afresh)");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return tasks;
+}
 
-  // Link the paper cases' continuum folders as hydro/<case>.
+/// Links the paper cases' continuum folders as hydro/<case>.
+void link_paper_cases(const fs::path& root, const std::vector<CaseResult>& cases) {
   fs::create_directories(root / "hydro");
   for (const auto& c : cases) {
     const fs::path link = root / "hydro" / case_name(c.S, c.Gamma);
@@ -210,47 +204,81 @@ int run_reproduce(const ReproduceOptions& o) {
     fs::remove(link, ec);
     if (fs::exists(sweep_dir(root, c.S, c.Gamma))) fs::create_directory_symlink(target, link);
   }
+}
+
+/// Reads a case's manifests and distance; appends its row to the Markdown table `md` and
+/// returns its entry of results.json.
+nlohmann::json case_result(const fs::path& root, CaseResult& c, std::ostringstream& md) {
+  const fs::path mdd = root / "md" / case_name(c.S, c.Gamma);
+  const fs::path hyd = sweep_dir(root, c.S, c.Gamma);
+  auto load = [](const fs::path& d) {
+    return fs::exists(d / "manifest.json") ? nlohmann::json::parse(shaken::io::read_file(d / "manifest.json"))
+                                           : nlohmann::json();
+  };
+  c.md = load(mdd);
+  c.hydro = load(hyd);
+  if (!c.md.is_null() && !c.hydro.is_null()) {
+    c.distance = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5));
+    c.distance_above_1 = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5), 1.0);
+    c.have_distance = true;
+  }
+  auto z = [](const nlohmann::json& m, const char* k) {
+    return m.is_null() ? std::string("—") : fmt(m["summary"][k].get<double>(), "%.2f");
+  };
+  const double fstar = shaken::Shaking::from_S_Gamma(c.S, c.Gamma, 4.30).fstar;
+  md << "| " << c.S << " | " << c.Gamma << " | " << fmt(fstar, "%.3f") << " | " << z(c.md, "zmax_mean")
+     << " | " << z(c.md, "zmax_std") << " | " << z(c.hydro, "zmax_mean") << " | "
+     << z(c.hydro, "zmax_std") << " | "
+     << (c.have_distance ? fmt(c.distance.max_abs) + " (z = " + fmt(c.distance.z_at_max, "%.2f") + ")" : "—")
+     << " | " << (c.have_distance ? fmt(c.distance.mean_abs) : "—") << " | "
+     << (c.have_distance ? fmt(c.distance_above_1.max_abs) : "—") << " |\n";
+  nlohmann::json r = {{"S", c.S}, {"Gamma", c.Gamma}, {"fstar", fstar}};
+  if (!c.md.is_null()) r["md"] = c.md["summary"];
+  if (!c.hydro.is_null()) r["hydro"] = c.hydro["summary"];
+  if (c.have_distance)
+    r["distance"] = {{"max_abs", c.distance.max_abs}, {"mean_abs", c.distance.mean_abs},
+                     {"z_at_max", c.distance.z_at_max}, {"bins", c.distance.bins},
+                     {"max_abs_above_1", c.distance_above_1.max_abs},
+                     {"z_at_max_above_1", c.distance_above_1.z_at_max}};
+  return r;
+}
+
+/// The figures and claims scripts; false if either failed.
+bool draw_figures(const fs::path& root) {
+  const std::string cmd = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR + "/scripts/plot_figures.py' '" +
+                          root.string() + "'";
+  const std::string claims = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR + "/scripts/claims.py' '" +
+                             root.string() + "' > /dev/null";
+  if (std::system(cmd.c_str()) != 0 || std::system(claims.c_str()) != 0) {
+    std::fprintf(stderr, "shake: the figure script failed: %s\n", cmd.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_reproduce(const ReproduceOptions& o) {
+  const fs::path root = o.out;
+  prepare_run_folder(root, true);  // an existing folder is reused: its point folders are replaced
+  const Protocol paper{};
+  std::vector<CaseResult> cases;
+  for (double S : {8.0, 50.0})
+    for (double G : paper_gammas) cases.push_back({S, G, {}, {}, {}, false});
+  std::vector<Task> tasks = reproduce_tasks(o, root, cases);
+  const auto start = std::chrono::steady_clock::now();
+  if (o.analyse_only) tasks.clear();
+  run_tasks(std::move(tasks), o.jobs,
+            "<point folder> in " + root.string() + " with shake md/hydro (a rerun of reproduce starts afresh)");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  link_paper_cases(root, cases);
 
   // The table: z_max from both methods and the MD-vs-continuum distance.
   nlohmann::json results = nlohmann::json::array();
   std::ostringstream md;
   md << "| S | Γ | f* | z̄_max MD | σ_zmax MD | z̄_max continuum | σ_zmax continuum | "
         "max abs Δν (z ≤ 40) | mean abs Δν | max abs Δν (1 ≤ z ≤ 40) |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (auto& c : cases) {
-    const fs::path mdd = root / "md" / case_name(c.S, c.Gamma);
-    const fs::path hyd = sweep_dir(root, c.S, c.Gamma);
-    auto load = [](const fs::path& d) {
-      return fs::exists(d / "manifest.json")
-                 ? nlohmann::json::parse(shaken::io::read_file(d / "manifest.json"))
-                 : nlohmann::json();
-    };
-    c.md = load(mdd);
-    c.hydro = load(hyd);
-    if (!c.md.is_null() && !c.hydro.is_null()) {
-      c.distance = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5));
-      c.distance_above_1 = md_vs_continuum(mdd, hyd, c.md.value("bin", 0.5), 1.0);
-      c.have_distance = true;
-    }
-    auto z = [](const nlohmann::json& m, const char* k) {
-      return m.is_null() ? std::string("—") : fmt(m["summary"][k].get<double>(), "%.2f");
-    };
-    const double fstar = shaken::Shaking::from_S_Gamma(c.S, c.Gamma, 4.30).fstar;
-    md << "| " << c.S << " | " << c.Gamma << " | " << fmt(fstar, "%.3f") << " | " << z(c.md, "zmax_mean")
-       << " | " << z(c.md, "zmax_std") << " | " << z(c.hydro, "zmax_mean") << " | "
-       << z(c.hydro, "zmax_std") << " | "
-       << (c.have_distance ? fmt(c.distance.max_abs) + " (z = " + fmt(c.distance.z_at_max, "%.2f") + ")" : "—")
-       << " | " << (c.have_distance ? fmt(c.distance.mean_abs) : "—") << " | "
-       << (c.have_distance ? fmt(c.distance_above_1.max_abs) : "—") << " |\n";
-    nlohmann::json r = {{"S", c.S}, {"Gamma", c.Gamma}, {"fstar", fstar}};
-    if (!c.md.is_null()) r["md"] = c.md["summary"];
-    if (!c.hydro.is_null()) r["hydro"] = c.hydro["summary"];
-    if (c.have_distance)
-      r["distance"] = {{"max_abs", c.distance.max_abs}, {"mean_abs", c.distance.mean_abs},
-                       {"z_at_max", c.distance.z_at_max}, {"bins", c.distance.bins},
-                       {"max_abs_above_1", c.distance_above_1.max_abs},
-                       {"z_at_max_above_1", c.distance_above_1.z_at_max}};
-    results.push_back(r);
-  }
+  for (auto& c : cases) results.push_back(case_result(root, c, md));
   nlohmann::json summary = {{"protocol", o.quick ? "quick" : "full"},
                             {"sampled_cycles", o.quick ? 20 : paper.sampled},
                             {"wall_time_s", wall},
@@ -262,17 +290,7 @@ int run_reproduce(const ReproduceOptions& o) {
                                                    : "full protocol: 150 transient + 100 sampled cycles") +
                                ", wall time " + fmt(wall, "%.0f") + " s)\n\n" + md.str());
   std::printf("%s", md.str().c_str());
-
-  if (o.figures) {
-    const std::string cmd = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR +
-                            "/scripts/plot_figures.py' '" + root.string() + "'";
-    const std::string claims = std::string("/usr/bin/python3 '") + SHAKEN_SOURCE_DIR +
-                               "/scripts/claims.py' '" + root.string() + "' > /dev/null";
-    if (std::system(cmd.c_str()) != 0 || std::system(claims.c_str()) != 0) {
-      std::fprintf(stderr, "shake: the figure script failed: %s\n", cmd.c_str());
-      return 4;
-    }
-  }
+  if (o.figures && !draw_figures(root)) return 4;
   std::printf("shake: results in %s (results.md, results.json, claims.md, figures/)\n", root.c_str());
   return 0;
 }
