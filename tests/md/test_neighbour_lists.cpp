@@ -98,20 +98,20 @@ int list_violations(const Sim& sim) {
   const int N = static_cast<int>(sim.size());
   int bad = 0;
   for (int i = 0; i < N; ++i) {
-    Vec<d> off = now[i].r - sim.skin_centre(i);
+    Vec<d> off = now[i].r - sim.neighbours().skin_centre(i);
     if (off.norm() > skin + 1e-12) ++bad;
-    const auto li = sim.neighbour_list(i);
+    const auto li = sim.neighbours().neighbour_list(i);
     std::size_t within = 0;
     for (int j = 0; j < N; ++j) {
       if (j == i) continue;
-      Vec<d> dc = sim.skin_centre(i) - sim.skin_centre(j);
+      Vec<d> dc = sim.neighbours().skin_centre(i) - sim.neighbours().skin_centre(j);
       for (int a = 0; a < d; ++a) {
         if (a == d - 1 && !Sim::periodic_vertical) break;
         const double L = a < d - 1 ? lay.box[a] : lay.height;
         dc[a] -= L * std::nearbyint(dc[a] / L);
       }
       const bool listed = std::find(li.begin(), li.end(), j) != li.end();
-      const auto lj = sim.neighbour_list(j);
+      const auto lj = sim.neighbours().neighbour_list(j);
       const bool back = std::find(lj.begin(), lj.end(), i) != lj.end();
       const double dist = dc.norm();
       // pairs within 1e-9 of the reach may be listed either way (the round-off margin)
@@ -182,8 +182,8 @@ TEST_CASE_TEMPLATE("neighbour lists: invariant, conservation and the cell-list r
       CHECK(s.counters().cell > 0);
       // g = 0: every skin event is the exact exit, so every one rebuilds (a re-check here
       // would mean an early exit time)
-      CHECK(s.skin_counts().rebuilds == s.counters().cell);
-      CHECK(s.skin_counts().rechecks == 0);
+      CHECK(s.neighbours().skin_counts().rebuilds == s.counters().cell);
+      CHECK(s.neighbours().skin_counts().rechecks == 0);
       CHECK(list_violations(s) == 0);
       CHECK(s.momentum().norm() < 1e-11);
       CHECK(std::abs(s.energy() - e0) / e0 < 1e-11);
@@ -238,7 +238,7 @@ TEST_CASE("neighbour lists under gravity: the vibrated layer as with cell lists"
     // skin event ran (under gravity the exit time is a lower bound, so some events find
     // the particle still within δ/2 of its centre and only re-check)
     s.run_cycles(3);
-    const SkinCounts k = s.skin_counts();
+    const SkinCounts k = s.neighbours().skin_counts();
     CAPTURE(k.rebuilds);
     CAPTURE(k.rechecks);
     CHECK(k.rebuilds > 1000);

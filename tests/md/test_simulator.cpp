@@ -2,6 +2,7 @@
 // checkpoint/resume, sampling, parameter validation.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include <shaken/core/shaking.hpp>
@@ -88,7 +89,7 @@ void check_ceiling_hits() {
   CHECK(sim.counters().ceiling == 5);
   CHECK(sim.counters().plate == 4);
   // with cells: every row boundary crossed on every flight (10 up, then 4 × (10 down, 10 up))
-  if constexpr (!Sim::shell) CHECK(sim.counters().cell >= 10 + 4 * 20);
+  if constexpr (!std::is_same_v<Neighbours, neighbours::Shell>) CHECK(sim.counters().cell >= 10 + 4 * 20);
   CHECK(check_configuration(sim).ok(1e-9));
 }
 }  // namespace
@@ -337,7 +338,7 @@ void check_against_all_pairs(double nu, int N, int collisions) {
     }
     if (!(right && changed == 2)) ++wrong_pair;
   }
-  MESSAGE("d = " << d << ", " << (Neighbours::shell ? "lists" : "cells") << ", " << N
+  MESSAGE("d = " << d << ", " << (std::is_same_v<Neighbours, neighbours::Shell> ? "lists" : "cells") << ", " << N
                  << " particles, nu = " << nu << ": " << checked
                  << " collisions checked (" << walls_first << " times a wall collision came"
                  << " first), worst relative time error " << worst << ", " << ties

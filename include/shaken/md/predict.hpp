@@ -12,31 +12,28 @@
 
 #include "shaken/core/plate.hpp"
 #include "shaken/core/vec.hpp"
+#include "shaken/md/arch/simd.hpp"
+#include "shaken/md/pair_kernel.hpp"
 
 namespace shaken::md {
 
 inline constexpr double never = std::numeric_limits<double>::infinity();
 
-/// c ? a : b through an integer bit mask (compiled without a branch).
-inline double select_bits(bool c, double a, double b) noexcept {
-  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
-                               (std::bit_cast<std::uint64_t>(b) & ~m));
-}
+/// c ? a : b through an integer bit mask (arch/simd.hpp).
+using arch::select_bits;
 
 /// Pair contact: smallest τ ≥ 0 with |dr + dv τ| = sigma, given relative position dr and
 /// relative velocity dv at the same instant (gravity cancels). Only approaching pairs
-/// (dr·dv < 0) can collide.
+/// (dr·dv < 0) can collide; +inf if they do not (or the input is NaN). The kernel is the
+/// one the simulator's scan runs on batches (pair_kernel.hpp).
 template <int Dim>
 inline double pair_time(const Vec<Dim>& dr, const Vec<Dim>& dv, double sigma) {
-  const double b = dr.dot(dv);
-  if (b >= 0.0) return never;
-  const double c = dr.squaredNorm() - sigma * sigma;
-  if (c <= 0.0) return 0.0;  // overlapping by round-off while approaching
-  const double a = dv.squaredNorm();
-  const double disc = b * b - a * c;
-  if (disc < 0.0) return never;
-  return c / (std::sqrt(disc) - b);  // = (−b − √disc)/a without cancellation
+  double r[Dim], v[Dim];
+  for (int a = 0; a < Dim; ++a) {
+    r[a] = dr[a];
+    v[a] = dv[a];
+  }
+  return pair_time_kernel<Dim, double>(r, v, sigma * sigma);
 }
 
 /// First time the height z + v τ − ½ g τ² (g ≥ 0) reaches `level` from below

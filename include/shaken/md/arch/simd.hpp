@@ -1,0 +1,89 @@
+#pragma once
+// The md kernels' number-type and instruction-set helpers, in one place: the xsimd include,
+// branch-free choices with one overload for `double` and one for `xsimd::batch<double, A>`
+// (xsimd 8.1 has no scalar select), loads, and the SSE2 sign-bit count of the neighbour
+// gather. Kernels written over the number type T (md/pair_kernel.hpp) call only these.
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+// GCC 12 reports -Wuninitialized inside its own AVX-512 intrinsics (the deliberate
+// `__m512i __Y = __Y;` of _mm512_undefined_epi32) when xsimd is inlined; the warning is a
+// known false positive, silenced for the xsimd headers only (as in hydro/simd.hpp).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <xsimd/xsimd.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace shaken::md::arch {
+
+/// c ? a : b through an integer bit mask (compiled without a branch).
+inline double select_bits(bool c, double a, double b) noexcept {
+  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
+}
+
+/// c ? a : b, lane by lane for batches. The scalar one is a plain conditional (the compiler
+/// picks a move or a max; the value is the same).
+inline double select(bool c, double a, double b) noexcept { return c ? a : b; }
+template <class A>
+inline xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& c,
+                                      const xsimd::batch<double, A>& a,
+                                      const xsimd::batch<double, A>& b) noexcept {
+  return xsimd::select(c, a, b);
+}
+
+/// ok ? x : +inf, without a branch (the scalar one through a bit mask: a conditional after
+/// a division would make the compiler guard the division, see pair_kernel.hpp).
+inline double finite_if(bool ok, double x) noexcept {
+  return select_bits(ok, x, std::numeric_limits<double>::infinity());
+}
+template <class A>
+inline xsimd::batch<double, A> finite_if(const xsimd::batch_bool<double, A>& ok,
+                                         const xsimd::batch<double, A>& x) noexcept {
+  return xsimd::select(ok, x, xsimd::batch<double, A>(std::numeric_limits<double>::infinity()));
+}
+
+/// Unaligned loads and stores of T = double or a batch.
+template <class T>
+struct Io {
+  static constexpr std::size_t size = T::size;
+  static T load(const double* p) noexcept { return T::load_unaligned(p); }
+  static void store(double* p, const T& v) noexcept { v.store_unaligned(p); }
+};
+template <>
+struct Io<double> {
+  static constexpr std::size_t size = 1;
+  static double load(const double* p) noexcept { return *p; }
+  static void store(double* p, double v) noexcept { *p = v; }
+};
+
+/// The number of non-negative entries of a record of four int32 (a cell's member slots,
+/// -1 padded): four minus the sign bits, gathered in one instruction and counted in another
+/// with SSE2, by arithmetic shifts without.
+inline int count_non_negative4(const std::int32_t* rec4) noexcept {
+  using V = std::int32_t __attribute__((vector_size(16)));
+  V rec;
+  std::memcpy(&rec, rec4, sizeof(rec));
+#if defined(__SSE2__)
+  const int negative = _mm_movemask_ps(_mm_castsi128_ps(std::bit_cast<__m128i>(rec)));
+  return 4 - std::popcount(static_cast<unsigned>(negative));
+#else
+  const V neg = rec >> 31;  // -1 where negative
+  return 4 + neg[0] + neg[1] + neg[2] + neg[3];
+#endif
+}
+
+}  // namespace shaken::md::arch
