@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <shaken/core/shaking.hpp>
+#include <shaken/md/pair_kernel.hpp>
 #include <shaken/md/predict.hpp>
 #include <shaken/md/queue/binary_heap.hpp>
 #include <shaken/md/queue/calendar.hpp>
@@ -50,6 +51,30 @@ static void BM_pair_time(benchmark::State& state) {
   state.counters["predictions/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_pair_time);
+
+// The simulator's scan kernel: pair times of one particle with n neighbours in the scan's
+// structure-of-arrays layout (md/pair_kernel.hpp, xsimd batches + scalar tail), the same
+// kernel as BM_pair_time's; n = 30 is a 3-D cell scan at ν ≈ 0.5, 11 a neighbour list.
+static void BM_pair_times(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 gen(4);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), t(0.0, 0.2);
+  const std::size_t cap = n + 8;
+  std::vector<double> buf(8 * cap);  // rows: dr0 (3), v (3), dt, tau
+  for (std::size_t m = 0; m < n; ++m) {
+    for (int a = 0; a < 6; ++a) buf[a * cap + m] = u(gen);
+    buf[6 * cap + m] = t(gen);
+  }
+  const double pv[3] = {0.3, -0.2, 0.5};
+  for (auto _ : state) {
+    md::pair_times<3>(buf.data(), cap, n, pv, 1.0, buf.data() + 7 * cap);
+    benchmark::ClobberMemory();
+  }
+  state.counters["predictions/s"] = benchmark::Counter(
+      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(xsimd::default_arch::name());
+}
+BENCHMARK(BM_pair_times)->Arg(11)->Arg(30);
 
 static void BM_plate_time(benchmark::State& state) {
   const auto sh = shaken::Shaking::from_S_Gamma(8.0, 56.5, 4.30);

@@ -142,12 +142,11 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
                            double radius, double horizon, double tol = 1e-12) {
   PlateHit hit;
   const double a = g + plate.max_acceleration();
-  const double amp = plate.amplitude, om = plate.omega;
   double tau = 0.0;
   // Quick reject: if the particle's lowest point on [0, horizon] stays above the top of
   // the plate's travel, there is no contact (the "plate zone" test, physics.md §2.5).
   {
-    const double zone = 2.0 * amp + radius;
+    const double zone = plate.top() + radius;
     double zmin;
     if (std::isinf(horizon)) {
       zmin = (g > 0.0 || v < 0.0) ? -never : z;
@@ -160,7 +159,7 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
     if (z > zone) tau = fall_time(z, v, g, zone);
   }
   if (a <= 0.0) {  // no gravity, static plate: straight line
-    const double d = z - radius - amp * (1.0 - std::cos(om * t0));
+    const double d = z - radius - plate.position(t0);
     if (v >= 0.0) return hit;
     hit.tau = d <= 0.0 ? 0.0 : d / -v;
     if (hit.tau > horizon) hit.tau = never;
@@ -169,10 +168,10 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
   double nudge = 0.0;
   for (int it = 0; it < 100000; ++it) {
     if (tau > horizon) return hit;
-    const double ph = om * (t0 + tau);
-    const double c = std::cos(ph), s = std::sin(ph);
-    const double h = z + (v - 0.5 * g * tau) * tau - radius - amp * (1.0 - c);
-    const double hd = v - g * tau - amp * om * s;
+    // the plate's z_p and ż_p (core/plate.hpp) at t0 + τ: one argument ω (t0 + τ), whose
+    // cosine and sine the compiler computes together
+    const double h = z + (v - 0.5 * g * tau) * tau - radius - plate.position(t0 + tau);
+    const double hd = v - g * tau - plate.velocity(t0 + tau);
     hit.iterations = it + 1;
     if (h < tol) {
       if (hd < 0.0) {
