@@ -2,7 +2,11 @@
 #  (a) through find_package(shaken CONFIG) after a staged `cmake --install` of this
 #      build tree into <build>/stage, and
 #  (b) through add_subdirectory(<shaken source>).
-# ctest configures, builds and runs each with `ctest --build-and-test`.
+# ctest configures, builds and runs each with `ctest --build-and-test`. The consumer composes
+# the MD simulator with a walls policy and a restitution law of its own (consumer/lid.hpp)
+# and checks energy, dissipation and force balances; it prints the success line the
+# regular expressions below require only if every check passed (a PASS_REGULAR_EXPRESSION
+# test ignores the exit code, so the line is the verdict).
 set(_stage ${PROJECT_BINARY_DIR}/stage)
 set(_gen_opts --build-generator ${CMAKE_GENERATOR})
 
@@ -19,7 +23,8 @@ add_test(NAME downstream.find_package
                           -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON
           --test-command consumer)
 set_tests_properties(downstream.find_package PROPERTIES FIXTURES_REQUIRED shaken_staged
-  LABELS downstream PASS_REGULAR_EXPRESSION "consumer: N = 2311 via find_package")
+  LABELS downstream PASS_REGULAR_EXPRESSION
+  "consumer: N = 2311 via find_package [^\n]*; own walls and restitution: all checks passed")
 
 add_test(NAME downstream.add_subdirectory
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
@@ -28,4 +33,5 @@ add_test(NAME downstream.add_subdirectory
           --build-options -DCONSUME_VIA=add_subdirectory -DSHAKEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           --test-command consumer)
 set_tests_properties(downstream.add_subdirectory PROPERTIES
-  LABELS downstream PASS_REGULAR_EXPRESSION "consumer: N = 2311 via add_subdirectory")
+  LABELS downstream PASS_REGULAR_EXPRESSION
+  "consumer: N = 2311 via add_subdirectory [^\n]*; own walls and restitution: all checks passed")

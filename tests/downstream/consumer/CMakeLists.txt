@@ -1,6 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(shaken_consumer LANGUAGES CXX)
 set(CONSUME_VIA "find_package" CACHE STRING "find_package or add_subdirectory")
+# the physics checks run a few 10^5 MD events: optimise unless told otherwise
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
 
 if(CONSUME_VIA STREQUAL "find_package")
   find_package(shaken 0.1 CONFIG REQUIRED)
