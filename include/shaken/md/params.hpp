@@ -56,6 +56,13 @@ struct Params {
     for (int a = 0; a < Dim; ++a) len[a] = a < Dim - 1 ? layer.box[a] : layer.height;
     return len;
   }
+  /// Which axes wrap: the first `periodic_axes` (the horizontal ones, and the vertical one
+  /// in a periodic box).
+  std::array<bool, Dim> wrapping(int periodic_axes) const noexcept {
+    std::array<bool, Dim> per{};
+    for (int a = 0; a < periodic_axes; ++a) per[a] = true;
+    return per;
+  }
   /// The poured lattice (initial state) above `floor`.
   PourOptions pour_options(double floor, bool periodic_vertical) const noexcept {
     PourOptions o;

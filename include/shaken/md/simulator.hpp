@@ -18,6 +18,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -74,9 +75,7 @@ class EventDriven {
     law_ = p_.restitution;
     const double period = p_.cycle_length();  // (before the walls' plate replaces p_.plate)
     p_.plate = walls_.plate();
-    std::array<bool, Dim> per{};
-    for (int a = 0; a < periodic_axes; ++a) per[a] = true;
-    nb_.setup(p_.lengths(), per, s.particles.size(), p_.skin, walls_.top_contact());
+    nb_.setup(p_.lengths(), p_.wrapping(periodic_axes), s.particles.size(), p_.skin, walls_.top_contact());
     ps_ = std::move(s.particles);
     now_ = s.time;
     counters_ = s.counters;
@@ -90,7 +89,6 @@ class EventDriven {
     initial_energy_ = s.initial_energy;
     if (counters_.events() == 0 && s.initial_energy == 0.0) initial_energy_ = energy();
   }
-
   static state_type initial_state(const params_type& p) {
     validate(p);
     Walls w;
@@ -99,7 +97,6 @@ class EventDriven {
     s.particles = pour<Dim>(p.layer, p.pour_options(w.floor(), periodic_vertical));
     return s;
   }
-
   // ------------------------------------------------------------------- running
   /// Processes every event with time <= t_end; afterwards time() == t_end.
   void run_until(double t_end) {
@@ -183,6 +180,11 @@ class EventDriven {
   /// The neighbour search (e.g. neighbours::Shell's neighbour_list(i), skin_centre(i) and
   /// skin_counts()).
   const search_type& neighbours() const noexcept { return nb_; }
+  // the spellings of before the policies (neighbours::Shell only; instantiated on use)
+  static constexpr bool shell = std::is_same_v<Neighbours, neighbours::Shell>;
+  auto neighbour_list(int i) const noexcept { return nb_.neighbour_list(i); }
+  decltype(auto) skin_centre(int i) const noexcept { return nb_.skin_centre(i); }
+  decltype(auto) skin_counts() const noexcept { return nb_.skin_counts(); }
   const Queue& queue() const noexcept { return queue_; }
   std::size_t size() const noexcept { return ps_.size(); }
   /// Lazily updated particle states (each at its own local time).
@@ -199,7 +201,6 @@ class EventDriven {
     return state_type{now_,         ps_,          counters_,       diag_,
                       tt_.next_sample, tt_.next_cycle, initial_energy_, budget_};
   }
-
   /// Kinetic + potential energy Σ(½v² + g z) at the current time (the walls' potential).
   double energy() const { return total_energy<Dim>(particles(), now_, g_, walls_); }
   /// Total momentum at the current time.
@@ -227,7 +228,6 @@ class EventDriven {
     last_collision_t_ = t;
   }
   Frame<Dim> frame() const noexcept { return {ps_.data(), cnt_.data(), now_, g_}; }
-
   void push(double t, std::int32_t i, std::int32_t j, std::uint32_t ci, std::uint32_t cj,
             EventKind k) {
     queue_.push(Event{t, seq_++, i, j, ci, cj, k});
