@@ -12,31 +12,28 @@
 
 #include "shaken/core/plate.hpp"
 #include "shaken/core/vec.hpp"
+#include "shaken/md/arch/simd.hpp"
+#include "shaken/md/pair_kernel.hpp"
 
 namespace shaken::md {
 
 inline constexpr double never = std::numeric_limits<double>::infinity();
 
-/// c ? a : b through an integer bit mask (compiled without a branch).
-inline double select_bits(bool c, double a, double b) noexcept {
-  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
-                               (std::bit_cast<std::uint64_t>(b) & ~m));
-}
+/// c ? a : b through an integer bit mask (arch/simd.hpp).
+using arch::select_bits;
 
 /// Pair contact: smallest τ ≥ 0 with |dr + dv τ| = sigma, given relative position dr and
 /// relative velocity dv at the same instant (gravity cancels). Only approaching pairs
-/// (dr·dv < 0) can collide.
+/// (dr·dv < 0) can collide; +inf if they do not (or the input is NaN). The kernel is the
+/// one the simulator's scan runs on batches (pair_kernel.hpp).
 template <int Dim>
 inline double pair_time(const Vec<Dim>& dr, const Vec<Dim>& dv, double sigma) {
-  const double b = dr.dot(dv);
-  if (b >= 0.0) return never;
-  const double c = dr.squaredNorm() - sigma * sigma;
-  if (c <= 0.0) return 0.0;  // overlapping by round-off while approaching
-  const double a = dv.squaredNorm();
-  const double disc = b * b - a * c;
-  if (disc < 0.0) return never;
-  return c / (std::sqrt(disc) - b);  // = (−b − √disc)/a without cancellation
+  double r[Dim], v[Dim];
+  for (int a = 0; a < Dim; ++a) {
+    r[a] = dr[a];
+    v[a] = dv[a];
+  }
+  return pair_time_kernel<Dim, double>(r, v, sigma * sigma);
 }
 
 /// First time the height z + v τ − ½ g τ² (g ≥ 0) reaches `level` from below
@@ -145,12 +142,11 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
                            double radius, double horizon, double tol = 1e-12) {
   PlateHit hit;
   const double a = g + plate.max_acceleration();
-  const double amp = plate.amplitude, om = plate.omega;
   double tau = 0.0;
   // Quick reject: if the particle's lowest point on [0, horizon] stays above the top of
   // the plate's travel, there is no contact (the "plate zone" test, physics.md §2.5).
   {
-    const double zone = 2.0 * amp + radius;
+    const double zone = plate.top() + radius;
     double zmin;
     if (std::isinf(horizon)) {
       zmin = (g > 0.0 || v < 0.0) ? -never : z;
@@ -163,7 +159,7 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
     if (z > zone) tau = fall_time(z, v, g, zone);
   }
   if (a <= 0.0) {  // no gravity, static plate: straight line
-    const double d = z - radius - amp * (1.0 - std::cos(om * t0));
+    const double d = z - radius - plate.position(t0);
     if (v >= 0.0) return hit;
     hit.tau = d <= 0.0 ? 0.0 : d / -v;
     if (hit.tau > horizon) hit.tau = never;
@@ -172,10 +168,10 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
   double nudge = 0.0;
   for (int it = 0; it < 100000; ++it) {
     if (tau > horizon) return hit;
-    const double ph = om * (t0 + tau);
-    const double c = std::cos(ph), s = std::sin(ph);
-    const double h = z + (v - 0.5 * g * tau) * tau - radius - amp * (1.0 - c);
-    const double hd = v - g * tau - amp * om * s;
+    // the plate's z_p and ż_p (core/plate.hpp) at t0 + τ: one argument ω (t0 + τ), whose
+    // cosine and sine the compiler computes together
+    const double h = z + (v - 0.5 * g * tau) * tau - radius - plate.position(t0 + tau);
+    const double hd = v - g * tau - plate.velocity(t0 + tau);
     hit.iterations = it + 1;
     if (h < tol) {
       if (hd < 0.0) {
