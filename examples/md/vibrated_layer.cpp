@@ -16,7 +16,7 @@ int main() {
   p.sample_start = 40 * shaking.period();
   p.sample_interval = shaking.period() / 8;
   md::EventDriven<3> sim(p);  // VelocityDependent e = 0.9, calendar queue, plate + ceiling
-  md::PhaseAccumulator<3> profile(p.layer, 0.5, 8);
+  md::PooledPhaseProfiles<3> profile(p.layer, 0.5, 8);
   sim.add_observer([&](const md::Snapshot<3>& s) { profile.add(s.particles, s.index % 8); });
   sim.run_cycles(60);
   const auto nu = profile.total();

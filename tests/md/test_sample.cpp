@@ -10,7 +10,7 @@ using namespace shaken::md;
 
 TEST_CASE("pooled estimator: density, mean velocity, per-axis and total temperature") {
   const auto layer = Layer<2>::with_particles({10.0}, 4.0, 3);
-  PhaseAccumulator<2> acc(layer, 0.5, 2);
+  PooledPhaseProfiles<2> acc(layer, 0.5, 2);
   CHECK(acc.grid().n == 8);
   std::vector<ParticleState<2>> s1(3), s2(3);
   s1[0].r = {1.0, 0.6};  s1[0].v = {1.0, 2.0};   // bin 1

@@ -19,27 +19,13 @@
 #include "shaken/core/dim.hpp"
 #include "shaken/core/error.hpp"
 #include "shaken/core/layer.hpp"
+#include "shaken/analysis/binning.hpp"
 #include "shaken/md/trajectory.hpp"
 
 namespace shaken::md {
 
-struct BinGrid {
-  double z0 = 0.0;     ///< lower edge
-  double width = 0.5;  ///< Δz_b
-  int n = 0;           ///< number of bins
-  double centre(int k) const noexcept { return z0 + (k + 0.5) * width; }
-  /// Bin of height z, or -1 outside [z0, z0 + n Δz).
-  int bin(double z) const noexcept {
-    const double x = (z - z0) / width;
-    if (!(x >= 0.0) || x >= n) return -1;
-    return static_cast<int>(x);
-  }
-  static BinGrid covering(double height, double width = 0.5) {
-    require_positive("bin_width", width);
-    require_positive("height", height);
-    return BinGrid{0.0, width, static_cast<int>(std::ceil(height / width - 1e-12))};
-  }
-};
+/// The height bins are analysis's (one binning for every particle method).
+using BinGrid = analysis::HeightBins;
 
 /// Count of particle centres per bin in one snapshot (ν_k = V_d N_k / (C Δz)).
 template <int Dim>
@@ -75,22 +61,22 @@ struct BinnedProfile {
   }
 };
 
-/// Pooled accumulator over snapshots, resolved in `phases` phases (8 per cycle).
+/// Pooled estimator over snapshots, resolved in `phases` phases (8 per cycle): per phase
+/// the particle moments of analysis::BinMoments, summed over its snapshots. (Not to be
+/// confused with analysis::PhaseAccumulator, which averages whole profiles per phase.)
 template <int Dim>
-class PhaseAccumulator {
+class PooledPhaseProfiles {
  public:
-  PhaseAccumulator(const BinGrid& grid, double cross_section, int phases = 8)
+  PooledPhaseProfiles(const BinGrid& grid, double cross_section, int phases = 8)
       : grid_(grid), C_(require_positive("cross_section", cross_section)), phases_(phases) {
     if (phases < 1) throw InvalidParameter("phases", std::to_string(phases), "[1, inf)");
-    const std::size_t m = static_cast<std::size_t>(grid.n) * phases;
-    count_.assign(m, 0.0);
-    sv_.assign(m, {});
-    svv_.assign(m, {});
+    moments_.assign(static_cast<std::size_t>(phases),
+                    analysis::BinMoments<Dim>(static_cast<std::size_t>(grid.n)));
     snaps_.assign(static_cast<std::size_t>(phases), 0);
   }
-  PhaseAccumulator(const Layer<Dim>& layer, double bin_width = 0.5, int phases = 8)
-      : PhaseAccumulator(BinGrid::covering(layer.height, bin_width), layer.cross_section(),
-                         phases) {}
+  PooledPhaseProfiles(const Layer<Dim>& layer, double bin_width = 0.5, int phases = 8)
+      : PooledPhaseProfiles(BinGrid::covering(layer.height, bin_width), layer.cross_section(),
+                            phases) {}
 
   const BinGrid& grid() const noexcept { return grid_; }
   int phases() const noexcept { return phases_; }
@@ -99,17 +85,7 @@ class PhaseAccumulator {
     if (phase < 0 || phase >= phases_)
       throw InvalidParameter("phase", std::to_string(phase), "[0, phases)");
     ++snaps_[static_cast<std::size_t>(phase)];
-    const std::size_t base = static_cast<std::size_t>(phase) * grid_.n;
-    for (const auto& p : ps) {
-      const int k = grid_.bin(p.r[Dim - 1]);
-      if (k < 0) continue;
-      const std::size_t m = base + static_cast<std::size_t>(k);
-      count_[m] += 1.0;
-      for (int a = 0; a < Dim; ++a) {
-        sv_[m][a] += p.v[a];
-        svv_[m][a] += p.v[a] * p.v[a];
-      }
-    }
+    analysis::add_moments(grid_, ps, moments_[static_cast<std::size_t>(phase)]);
   }
 
   /// Phase-resolved profile (phase in [0, phases)).
@@ -136,11 +112,11 @@ class PhaseAccumulator {
       double c = 0.0;
       std::array<double, Dim> s{}, ss{};
       for (int p = p0; p < p1; ++p) {
-        const std::size_t m = static_cast<std::size_t>(p) * n + k;
-        c += count_[m];
+        const auto& m = moments_[static_cast<std::size_t>(p)];
+        c += m.count[k];
         for (int a = 0; a < Dim; ++a) {
-          s[a] += sv_[m][a];
-          ss[a] += svv_[m][a];
+          s[a] += m.sum_v[a][k];
+          ss[a] += m.sum_vv[a][k];
         }
       }
       out.n[k] = snaps > 0 ? c / (static_cast<double>(snaps) * C_ * grid_.width) : 0.0;
@@ -165,8 +141,7 @@ class PhaseAccumulator {
   BinGrid grid_;
   double C_;
   int phases_;
-  std::vector<double> count_;
-  std::vector<std::array<double, Dim>> sv_, svv_;
+  std::vector<analysis::BinMoments<Dim>> moments_;  ///< one per phase
   std::vector<std::int64_t> snaps_;
 };
 

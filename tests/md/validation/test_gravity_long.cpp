@@ -74,7 +74,7 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
   p.sample_interval = 0.5;
   p.sample_count = 3000;
   EventDriven<3, restitution::Elastic> sim(p);
-  PhaseAccumulator<3> acc(p.layer, 0.5, 1);
+  PooledPhaseProfiles<3> acc(p.layer, 0.5, 1);
   double Tsum = 0.0;
   int snaps = 0;
   sim.add_observer([&](const Snapshot<3>& s) {
