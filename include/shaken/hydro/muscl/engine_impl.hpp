@@ -1,0 +1,284 @@
+#pragma once
+// Member functions of muscl::MusclEngine (muscl/engine.hpp), physics.md §4.8.
+
+#include "shaken/hydro/muscl/engine.hpp"
+
+namespace shaken::hydro::muscl {
+
+#define SHAKEN_MUSCL_TEMPLATE                                                              \
+  template <int D, class Model, step::ExplicitStepper Stepper, bool Simd, class Arch,     \
+            class Policies>
+#define SHAKEN_MUSCL MusclEngine<D, Model, Stepper, Simd, Arch, Policies>
+
+SHAKEN_MUSCL_TEMPLATE
+void SHAKEN_MUSCL::init(const P& prm, const Grid<D>& g) {
+  prm_ = prm;
+  grid_ = g;
+  cols_ = make_columns(g);
+  const std::size_t N = g.size();
+  for (auto& f : st_.fields) f.assign(N, 0.0);
+  for (auto& f : u0_) f.assign(N, 0.0);
+  for (auto& f : rhs_) f.assign(N, 0.0);
+  cf_.assign(N);
+  cv_ = Model::cv(prm.model);
+  int mmax = 0;
+  for (int a = 0; a < D; ++a) mmax = std::max(mmax, g.count[a]);
+  for (auto& b : buf_) b.assign(static_cast<std::size_t>(mmax + 4), 0.0);
+  for (auto& f : flux_) f.assign(static_cast<std::size_t>(mmax + 1), 0.0);
+  if constexpr (D > 1)
+    for (auto& r : gbuf_)
+      for (auto& c : r) c.assign(static_cast<std::size_t>(mmax + 4), 0.0);
+  for (int s = 0; s < LB::nbuf; ++s) lb_.buf[s] = buf_[s].data();
+  for (int b = 0; b < D; ++b)
+    for (int c = 0; c < D; ++c) lb_.grad[b][c] = D > 1 ? gbuf_[b][c].data() : nullptr;
+  for (int f = 0; f < nf; ++f) lb_.flux[f] = flux_[f].data();
+  choose_policies();
+}
+
+SHAKEN_MUSCL_TEMPLATE
+void SHAKEN_MUSCL::renormalise() {
+  auto& U = st_.fields;
+  const double deficit = st_.mass_target - column_mass();
+  const double nhalf = kernels::renormalisation_centre<Model>();
+  const std::size_t N = grid_.size();
+  std::vector<double> w(N);
+  double W = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    w[i] = kernels::renormalisation_weight(U[Fi::n][i], nhalf);
+    W += w[i];
+  }
+  W *= grid_.dz() / static_cast<double>(cols_.size());
+  if (!(W > 0.0)) return;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double n = U[Fi::n][i];
+    const double r = (n + deficit * w[i] / W) / n;
+    for (int f = 0; f < nf; ++f) U[f][i] *= r;
+  }
+}
+
+SHAKEN_MUSCL_TEMPLATE
+template <class Gravity>
+double SHAKEN_MUSCL::step(double t_stop, const Gravity& gravity) {
+  auto& U = st_.fields;
+  primitives(U);
+  const double dt_stable = stable_dt();
+  st_.dt = dt_stable;
+  double dt = dt_stable;
+  bool land = false;
+  if (dt >= t_stop - st_.time) {
+    dt = t_stop - st_.time;
+    land = true;
+  }
+  const double t = st_.time;
+  for (int f = 0; f < nf; ++f) std::copy(U[f].begin(), U[f].end(), u0_[f].begin());
+  WallStress acc;
+  for (int s = 0; s < stages; ++s) {
+    // the stepper's stage s: U <- a U⁰ + (1 - a)(U + Δt L(U, t + c Δt))
+    const step::Stage& stage = Stepper::table[static_cast<std::size_t>(s)];
+    const double ts = stage.c == 0.0 ? t : t + stage.c * dt, a = stage.a, b = 1.0 - a;
+    if (s > 0) primitives(U);
+    evaluate_rhs(gravity(ts));
+    acc.plate += stage.w * wall_now_.plate;
+    acc.ceiling += stage.w * wall_now_.ceiling;
+    const std::size_t N = grid_.size();
+    for (int f = 0; f < nf; ++f) {
+      double* x = U[f].data();
+      const double* x0 = u0_[f].data();
+      const double* r = rhs_[f].data();
+      for (std::size_t i = 0; i < N; ++i) x[i] = a * x0[i] + b * (x[i] + dt * r[i]);
+    }
+    apply_floors();
+  }
+  if (prm_.muscl.smoothing) smooth_low_density();
+  st_.plate_stress_integral += dt * acc.plate;
+  st_.ceiling_stress_integral += dt * acc.ceiling;
+  st_.stress_time += dt;
+  st_.time = land ? t_stop : st_.time + dt;
+  ++st_.steps;
+  check_finite();
+  return dt;
+}
+
+/// n (floored), u, T (floored), the transport coefficients, γ and c_s at cell(s) i.
+SHAKEN_MUSCL_TEMPLATE
+template <class T>
+void SHAKEN_MUSCL::cell_primitives(const std::array<Array, nf>& U, std::size_t i) {
+  using std::sqrt;
+  const double nfl = prm_.muscl.density_floor, tfl = prm_.muscl.temperature_floor;
+  const T n = simd::vmax(simd::load<T>(U[Fi::n].data() + i), T(nfl));
+  T k = T(0.0);
+  for (int a = 0; a < D; ++a) {
+    const T u = simd::load<T>(U[Fi::u0 + a].data() + i) / n;
+    simd::store(cf_.u[a].data() + i, u);
+    k = k + u * u;
+  }
+  simd::store(cf_.n.data() + i, n);
+  const T t = simd::vmax((simd::load<T>(U[Fi::T].data() + i) / n - T(0.5) * k) / T(cv_), T(tfl));
+  simd::store(cf_.T.data() + i, t);
+  T c2;
+  Closures<T> cl;
+  if constexpr (requires { Model::template closures_and_rates<T>(n, t, prm_.model); }) {
+    const auto ls = Model::template closures_and_rates<T>(n, t, prm_.model);
+    cl = ls.cl;
+    c2 = ls.c2;
+  } else {
+    cl = Model::template closures<T>(n, t, prm_.model);
+    c2 = Model::template sound_speed2<T>(n, t, prm_.model);
+  }
+  simd::store(cf_.mu.data() + i, cl.mu);
+  simd::store(cf_.lam.data() + i, cl.lambda);
+  simd::store(cf_.kap.data() + i, cl.kappa);
+  simd::store(cf_.gam.data() + i, cl.gamma);
+  simd::store(cf_.c.data() + i, sqrt(c2));
+}
+
+SHAKEN_MUSCL_TEMPLATE
+double SHAKEN_MUSCL::stable_dt() {
+  const std::size_t N = grid_.size();
+  const auto& mc = prm_.muscl;
+  double adv = 0.0, diff = 0.0, cool = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double c = cf_.c[i];
+    double s = 0.0;
+    for (int a = 0; a < D; ++a) s += (std::abs(cf_.u[a][i]) + c) / grid_.spacing[a];
+    adv = std::max(adv, s);
+    if constexpr (Model::has_transport) {
+      diff = std::max(diff, std::max(cf_.kap[i] / cv_, 2.0 * cf_.mu[i] + cf_.lam[i]) / cf_.n[i]);
+      cool = std::max(cool, cf_.gam[i] / (cv_ * cf_.n[i] * cf_.T[i]));
+    }
+  }
+  double hmin = *std::min_element(grid_.spacing.begin(), grid_.spacing.end());
+  const double dtA = mc.cfl / adv;
+  const double dtD = mc.c_diffusive * hmin * hmin / (D * diff);
+  const double dtG = mc.c_cooling / cool;
+  diag_.dt_diffusive = dtD;
+  diag_.dt_advective = dtA;
+  diag_.dt_cooling = dtG;
+  return std::min({dtA, dtD, dtG, mc.dt_max});
+}
+
+SHAKEN_MUSCL_TEMPLATE
+void SHAKEN_MUSCL::cell_gradients() {
+  if constexpr (D > 1) {
+    const int nz = grid_.nz();
+    for (const auto& c : cols_) {
+      for (int b = 0; b < D; ++b) {
+        const double* u = cf_.u[b].data();
+        // vertical derivative, mirror ghosts (u_z odd, others even)
+        const double sg = b == vz ? -1.0 : 1.0;
+        const double c2 = 0.5 / grid_.spacing[vz];
+        double* g = cf_.grad[b][vz].data() + c.base;
+        const double* uc = u + c.base;
+        g[0] = (uc[1] - sg * uc[0]) * c2;
+        for (int k = 1; k < nz - 1; ++k) g[k] = (uc[k + 1] - uc[k - 1]) * c2;
+        g[nz - 1] = (sg * uc[nz - 1] - uc[nz - 2]) * c2;
+        for (int a = 0; a < D - 1; ++a) {
+          const double ch = 0.5 / grid_.spacing[a];
+          double* gh = cf_.grad[b][a].data() + c.base;
+          const double* up = u + c.plus[a];
+          const double* um = u + c.minus[a];
+          for (int k = 0; k < nz; ++k) gh[k] = (up[k] - um[k]) * ch;
+        }
+      }
+    }
+  }
+}
+
+SHAKEN_MUSCL_TEMPLATE
+void SHAKEN_MUSCL::evaluate_rhs(double geff) {
+  const std::size_t N = grid_.size();
+  for (auto& r : rhs_) std::fill(r.begin(), r.end(), 0.0);
+  wall_now_ = {};
+  static_for<D>([&](auto ax) { sweep<ax>(); });
+  // sources: gravity and collisional cooling
+  for (std::size_t i = 0; i < N; ++i) {
+    rhs_[Fi::uz][i] -= cf_.n[i] * geff;
+    rhs_[Fi::T][i] -= cf_.n[i] * cf_.u[vz][i] * geff + cf_.gam[i];
+  }
+  wall_now_.plate /= static_cast<double>(cols_.size());
+  wall_now_.ceiling /= static_cast<double>(cols_.size());
+}
+
+/// The line buffers of the line at `start` along A (index j + 2 for cell j): mirror
+/// ghosts at the walls (the normal velocity and, for the tangential gradients ∂_c u_A, the
+/// gradient change sign), periodic ghosts horizontally.
+SHAKEN_MUSCL_TEMPLATE
+template <int A>
+void SHAKEN_MUSCL::fill_line_buffers(std::size_t start, std::size_t stride, int m) {
+  constexpr bool wall = (A == vz);
+  const Array* srcs[LB::nbuf];
+  srcs[LB::kN] = &cf_.n;
+  for (int b = 0; b < D; ++b) srcs[LB::kU + b] = &cf_.u[b];
+  srcs[LB::kT] = &cf_.T;
+  srcs[LB::kMu] = &cf_.mu;
+  srcs[LB::kLam] = &cf_.lam;
+  srcs[LB::kKap] = &cf_.kap;
+  for (int s = 0; s < LB::nbuf; ++s)
+    fill_line(srcs[s]->data() + start, stride, m, buf_[s].data() + 2, wall,
+              s == LB::kU + A ? -1.0 : 1.0);
+  if constexpr (D > 1)
+    for (int b = 0; b < D; ++b)
+      for (int c = 0; c < D; ++c)
+        if (c != A)
+          fill_line(cf_.grad[b][c].data() + start, stride, m, gbuf_[b][c].data() + 2, wall,
+                    b == A ? -1.0 : 1.0);
+}
+
+SHAKEN_MUSCL_TEMPLATE
+template <int A>
+void SHAKEN_MUSCL::line(std::size_t start, std::size_t stride, int m) {
+  constexpr bool wall = (A == vz);
+  const double h = grid_.spacing[A];
+  fill_line_buffers<A>(start, stride, m);
+  // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf
+  // (buffer index jf + 1 on its left); periodic lines compute faces 1 ... m and copy m to 0
+  call_line_fluxes<A>(wall ? 0 : 1, m, h);
+  if constexpr (wall) {
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);
+      const double pi_zz = flux_[Fi::u0 + A][jf];
+      for (int f = 0; f < nf; ++f) flux_[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
+      flux_[Fi::u0 + A][jf] = pi_zz;
+      (side == 0 ? wall_now_.plate : wall_now_.ceiling) += pi_zz;
+    }
+  } else {
+    for (int f = 0; f < nf; ++f) flux_[f][0] = flux_[f][static_cast<std::size_t>(m)];
+  }
+  const double inv_h = 1.0 / h;
+  for (int f = 0; f < nf; ++f) add_divergence(rhs_[f].data() + start, stride, m, flux_[f].data(), inv_h);
+}
+
+/// The optional low-density smoothing of u and T (MusclControls::smoothing): [RC]'s blend
+/// of §4.4 on the primitives, then the conserved variables rebuilt.
+SHAKEN_MUSCL_TEMPLATE
+void SHAKEN_MUSCL::smooth_low_density() {
+  primitives(st_.fields);
+  const std::size_t N = grid_.size();
+  const int nz = grid_.nz();
+  constexpr double third = 1.0 / 3.0;
+  Array out(N);
+  std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
+  for (int f = 0; f <= D; ++f) {  // u_0..u_{D-1}, then T
+    Array& x = f < D ? cf_.u[f] : cf_.T;
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      const std::size_t b = cols_[c].base;
+      filter_column(cols_, c, nz, x.data(), third, third, third, h.data(), bar.data());
+      for (int k = 0; k < nz; ++k) {
+        const std::size_t i = b + static_cast<std::size_t>(k);
+        const double s = kernels::smoothing_weight(cf_.n[i], prm_.muscl.smoothing_rate);
+        out[i] = kernels::smoothing_blend(x[i], s, bar[k]);
+      }
+    }
+    std::swap(x, out);
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    std::array<double, D> u;
+    for (int a = 0; a < D; ++a) u[a] = cf_.u[a][i];
+    set_primitive(i, st_.fields[Fi::n][i], u, cf_.T[i]);
+  }
+}
+
+#undef SHAKEN_MUSCL
+#undef SHAKEN_MUSCL_TEMPLATE
+
+}  // namespace shaken::hydro::muscl

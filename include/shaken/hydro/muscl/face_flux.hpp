@@ -1,0 +1,132 @@
+#pragma once
+// Scheme M's face-flux kernel (physics.md §4.8): MUSCL reconstruction of (n, u, T) with a
+// SlopeLimiter, floors, the model's p and c_s at the face states, a RiemannSolver for the
+// inviscid flux, then the centred viscous and heat fluxes. Pure: reads one line's buffers
+// (LineBuffers), writes the face's fluxes; on double or an xsimd batch of consecutive faces.
+
+#include "shaken/hydro/flux/concept.hpp"
+#include "shaken/hydro/kernels/stress.hpp"
+#include "shaken/hydro/limiter/concept.hpp"
+#include "shaken/hydro/model.hpp"
+#include "shaken/hydro/simd.hpp"
+
+namespace shaken::hydro::muscl {
+
+/// One line's buffers (index j + 2 for cell j, two ghosts per side) and face fluxes
+/// (index jf: the face between cells jf - 1 and jf).
+template <int D>
+struct LineBuffers {
+  static constexpr int nf = D + 2;
+  // buffer slots: 0 n, 1..D u, D+1 T, D+2 mu, D+3 lambda, D+4 kappa
+  static constexpr int kN = 0, kU = 1, kT = D + 1, kMu = D + 2, kLam = D + 3, kKap = D + 4;
+  static constexpr int nbuf = D + 5;
+  const double* buf[nbuf];
+  const double* grad[D][D];  ///< tangential gradients ∂_c u_b (c != axis), D > 1
+  double* flux[nf];
+};
+
+/// The face's constants: floors, c_v, the grid step along the axis, the model's parameters.
+template <class Model>
+struct FaceConstants {
+  double density_floor, temperature_floor, cv, h;
+  const typename Model::Params* model;
+};
+
+/// p and c_s² at a reconstructed face state, sharing χ when the model can.
+template <class Model, class T>
+inline void pressure_and_sound_speed(const T& n, const T& t, const typename Model::Params& m,
+                                     T& p, T& c2) noexcept {
+  if constexpr (requires { Model::template closures_and_rates<T>(n, t, m); }) {
+    const auto ls = Model::template closures_and_rates<T>(n, t, m);
+    p = ls.cl.p;
+    c2 = ls.c2;
+  } else {
+    p = Model::template closures<T>(n, t, m).p;
+    c2 = Model::template sound_speed2<T>(n, t, m);
+  }
+}
+
+/// The reconstructed, floored state on one side of face(s) jf along axis A: U, the
+/// physical flux F, u_n, c_s (flux::FaceState), and u for the viscous work.
+template <class T, int D, int A, class Model, class Lim>
+inline flux::FaceState<T, D + 2> face_side(const LineBuffers<D>& lb, std::size_t jf, bool right,
+                                           const FaceConstants<Model>& k) noexcept {
+  using L = LineBuffers<D>;
+  using std::sqrt;
+  const std::size_t l = jf + 1;
+  const auto recon = [&](int s) {
+    const double* x = lb.buf[s];
+    const T xm = simd::load<T>(x + l - 1), x0 = simd::load<T>(x + l), x1 = simd::load<T>(x + l + 1),
+            x2 = simd::load<T>(x + l + 2);
+    const T d1 = x1 - x0;
+    return right ? x1 - T(0.5) * Lim::slope(d1, x2 - x1) : x0 + T(0.5) * Lim::slope(x0 - xm, d1);
+  };
+  const T n = simd::vmax(recon(L::kN), T(k.density_floor));
+  const T t = simd::vmax(recon(L::kT), T(k.temperature_floor));
+  T u[D];
+  for (int b = 0; b < D; ++b) u[b] = recon(L::kU + b);
+  flux::FaceState<T, D + 2> s;
+  T p;
+  pressure_and_sound_speed<Model>(n, t, *k.model, p, s.c);
+  s.c = sqrt(s.c);
+  T kin = u[0] * u[0];
+  for (int b = 1; b < D; ++b) kin = kin + u[b] * u[b];
+  s.un = u[A];
+  s.U[0] = n;
+  s.F[0] = n * u[A];
+  for (int b = 0; b < D; ++b) {
+    s.U[1 + b] = n * u[b];
+    s.F[1 + b] = n * u[A] * u[b];
+  }
+  s.F[1 + A] = s.F[1 + A] + p;
+  s.U[D + 1] = n * (T(0.5) * kin + T(k.cv) * t);
+  s.F[D + 1] = (s.U[D + 1] + p) * u[A];
+  return s;
+}
+
+/// Adds the viscous and heat fluxes (centred, transport coefficients averaged from the
+/// two cells, tangential gradients averaged from the cells) to F.
+template <class T, int D, int A, class Model>
+inline void add_viscous_flux(const LineBuffers<D>& lb, std::size_t jf, double h,
+                             T (&F)[D + 2]) noexcept {
+  using L = LineBuffers<D>;
+  const std::size_t l = jf + 1, r = l + 1;
+  const auto ld = [&](int s, std::size_t i) { return simd::load<T>(lb.buf[s] + i); };
+  const T mu = T(0.5) * (ld(L::kMu, l) + ld(L::kMu, r));
+  const T lam = T(0.5) * (ld(L::kLam, l) + ld(L::kLam, r));
+  const T kap = T(0.5) * (ld(L::kKap, l) + ld(L::kKap, r));
+  T du[D][D];  // du[b][c] = ∂_c u_b at the face
+  for (int b = 0; b < D; ++b)
+    for (int c = 0; c < D; ++c) {
+      if (c == A) {
+        du[b][c] = (ld(L::kU + b, r) - ld(L::kU + b, l)) / T(h);
+      } else if constexpr (D > 1) {
+        du[b][c] = T(0.5) * (simd::load<T>(lb.grad[b][c] + l) + simd::load<T>(lb.grad[b][c] + r));
+      }
+    }
+  T div = du[0][0];
+  for (int c = 1; c < D; ++c) div = div + du[c][c];
+  const kernels::ViscousStress<T, Model::particle_dim> vs(mu, lam);
+  T work = T(0.0);
+  for (int b = 0; b < D; ++b) {
+    const T tau = b == A ? vs.diagonal(du[A][A], div) : vs.shear(mu, du[A][b] + du[b][A]);
+    F[1 + b] = F[1 + b] - tau;
+    work = work + tau * (T(0.5) * (ld(L::kU + b, l) + ld(L::kU + b, r)));
+  }
+  const T q = -(kap * (ld(L::kT, r) - ld(L::kT, l)) / T(h));
+  F[D + 1] = F[D + 1] + (q - work);
+}
+
+/// The flux through the face(s) starting at flux index jf (cells jf - 1 | jf, buffer
+/// indices jf + 1 and jf + 2) along axis A, into lb.flux.
+template <class T, int D, int A, class Model, flux::RiemannSolver Flux, limiter::SlopeLimiter Lim>
+inline void face_flux(const LineBuffers<D>& lb, std::size_t jf, const FaceConstants<Model>& k) noexcept {
+  const auto L = face_side<T, D, A, Model, Lim>(lb, jf, false, k);
+  const auto R = face_side<T, D, A, Model, Lim>(lb, jf, true, k);
+  T F[D + 2];
+  Flux::flux(L, R, F);
+  if constexpr (Model::has_transport) add_viscous_flux<T, D, A, Model>(lb, jf, k.h, F);
+  for (int f = 0; f < D + 2; ++f) simd::store(lb.flux[f] + jf, F[f]);
+}
+
+}  // namespace shaken::hydro::muscl

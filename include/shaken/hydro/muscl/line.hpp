@@ -1,0 +1,50 @@
+#pragma once
+// Scheme M's line buffers: a grid line along one axis copied into a buffer with two ghost
+// cells per side, periodic horizontally, mirrored at the walls (physics.md §4.8).
+
+#include <algorithm>
+#include <cstddef>
+
+namespace shaken::hydro::muscl {
+
+/// Copies m values x[j stride] into o[0, m) and sets the ghosts o[-2], o[-1], o[m],
+/// o[m + 1]: mirrored with sign sg at the walls (`wall`), periodic otherwise.
+inline void fill_line(const double* x, std::size_t stride, int m, double* o, bool wall,
+                      double sg) noexcept {
+  if (stride == 1) {
+    std::copy(x, x + m, o);
+  } else {
+    for (int j = 0; j < m; ++j) o[j] = x[static_cast<std::size_t>(j) * stride];
+  }
+  if (wall) {
+    o[-1] = sg * o[0];
+    o[-2] = sg * o[1];
+    o[m] = sg * o[m - 1];
+    o[m + 1] = sg * o[m - 2];
+  } else {
+    o[-1] = o[m - 1];
+    o[-2] = o[m - 2];
+    o[m] = o[0];
+    o[m + 1] = o[1];
+  }
+}
+
+/// r[j stride] += (F[j] - F[j + 1]) / h, as F[j]/h then - F[j + 1]/h (the flux
+/// divergence of one line into the right-hand side).
+inline void add_divergence(double* r, std::size_t stride, int m, const double* F,
+                           double inv_h) noexcept {
+  if (stride == 1) {
+    for (int j = 0; j < m; ++j) {
+      r[j] += F[j] * inv_h;
+      r[j] -= F[j + 1] * inv_h;
+    }
+  } else {
+    for (int j = 0; j < m; ++j) {
+      double& x = r[static_cast<std::size_t>(j) * stride];
+      x += F[j] * inv_h;
+      x -= F[j + 1] * inv_h;
+    }
+  }
+}
+
+}  // namespace shaken::hydro::muscl
