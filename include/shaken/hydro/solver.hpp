@@ -28,6 +28,7 @@
 #include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
+#include "shaken/hydro/plate_frame.hpp"
 #include "shaken/hydro/muscl.hpp"
 #include "shaken/hydro/reference.hpp"
 #include "shaken/hydro/validate.hpp"
@@ -67,10 +68,11 @@ class Solver {
       g.z0 = 0.5 * g.spacing[GridDim - 1];
     }
     engine_.init(prm_, g);
+    frame_.g = prm_.g;
     if (prm_.shaking) {
-      omega_ = prm_.shaking->omega;
-      amplitude_ = prm_.shaking->amplitude;
-      gamma_ = prm_.shaking->Gamma;
+      frame_.plate.amplitude = prm_.shaking->amplitude;
+      frame_.plate.omega = prm_.shaking->omega;
+      frame_.Gamma = prm_.shaking->Gamma;
       t0_ = prm_.ft0 / prm_.shaking->frequency;
     }
     initialise();
@@ -119,12 +121,8 @@ class Solver {
   double start_time() const noexcept { return t0_; }
 
   // --------------------------------------------------------------- plate frame
-  double effective_gravity(double t) const noexcept {
-    return prm_.g * (1.0 + gamma_ * std::cos(omega_ * t));
-  }
-  double plate_position(double t) const noexcept {
-    return amplitude_ * (1.0 - std::cos(omega_ * t));
-  }
+  double effective_gravity(double t) const noexcept { return frame_.effective_gravity(t); }
+  double plate_position(double t) const noexcept { return frame_.position(t); }
 
   // ------------------------------------------------------------------ outputs
   HorizontalProfile profile() const {
@@ -345,7 +343,8 @@ class Solver {
   ParamsType prm_;
   Engine engine_;
   StallWatch watch_{};
-  double omega_ = 0.0, amplitude_ = 0.0, gamma_ = 0.0, t0_ = 0.0;
+  PlateFrame frame_{};
+  double t0_ = 0.0;
 };
 
 /// The production path of the reproduction: the sphere model on the 1-D column, scheme R.

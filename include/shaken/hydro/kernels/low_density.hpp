@@ -5,6 +5,8 @@
 //  - the mass-renormalisation weight w = n exp(-100 (n - n_half)^2), n_half the density of
 //    half the model's close packing (0.5 without a packing limit).
 
+#include <cmath>
+
 namespace shaken::hydro::kernels {
 
 template <class T>

@@ -1,0 +1,368 @@
+#pragma once
+// Scheme (R): the reference scheme reconstructed from [RC] (physics.md §4.2-§4.5).
+// Collocated nodes on both walls, primitive variables (n, u, T), centred second-order
+// differences (one-sided at the walls), second-order terms in flux form with the same
+// operator applied twice, forward Euler with the adaptive step of §4.3, and the
+// stabilisation of §4.4 in [RC]'s order. The pressure gradient uses the current p (the
+// [RC] lag is not reproduced, §7.6).
+//
+// Kernels are written once on a number type T and run on xsimd batches along z in the
+// interior of each column (the hot loop) and on double at the wall nodes and tails; the
+// `Simd = false` instantiation runs everything on double (the scalar path for checking).
+//
+// Engine in three headers: this one (state, the step's sequence, the §4.3 controller),
+// reference/passes.hpp (passes A and B, the dissipations) and reference/stabilisation.hpp
+// (§4.4: smoothing, renormalisation, floors, faults).
+//
+// One step = two fused passes over the grid:
+//   A: closures p, μ, λ, κ, γ; velocity and temperature gradients; τ_ab, q_a, the energy
+//      source -p∇·u + τ:∇u - γ; time-step reductions.
+//   B: divergences of τ and q, ∇p, advection; forward-Euler update into the second buffer;
+//      the density dissipation, column by column.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "shaken/hydro/detail/common.hpp"
+#include "shaken/hydro/kernels/batch_loop.hpp"
+#include "shaken/hydro/kernels/faults.hpp"
+#include "shaken/hydro/kernels/low_density.hpp"
+#include "shaken/hydro/kernels/stress.hpp"
+#include "shaken/hydro/detail/smoothing.hpp"
+#include "shaken/hydro/grid.hpp"
+#include "shaken/hydro/model.hpp"
+#include "shaken/hydro/params.hpp"
+#include "shaken/hydro/simd.hpp"
+#include "shaken/hydro/step.hpp"
+
+namespace shaken::hydro {
+
+
+namespace detail {
+
+template <int D, class Model, bool Simd = true, class Arch = xsimd::default_arch>
+class ReferenceEngine {
+ public:
+  using Fi = FieldIndex<D>;
+  using P = Params<D, Model>;
+  using B = xsimd::batch<double, Arch>;
+  static constexpr int nf = D + 2;
+  static constexpr int ntau = D * (D + 1) / 2;
+  static constexpr int vz = D - 1;
+  static constexpr double inv_d = 1.0 / Model::particle_dim;
+  static constexpr bool native_nodes_on_walls = true;
+
+  ReferenceEngine() = default;
+
+  void init(const P& prm, const Grid<D>& g);
+
+
+  // ---------------------------------------------------------------- state access
+  State<D>& state() noexcept { return st_; }
+  const State<D>& state() const noexcept { return st_; }
+  const Grid<D>& grid() const noexcept { return grid_; }
+  Diagnostics& diagnostics() noexcept { return diag_; }
+  const Diagnostics& diagnostics() const noexcept { return diag_; }
+
+  /// Set primitive fields at linear index i (used by the initial conditions).
+  void set_primitive(std::size_t i, double n, const std::array<double, D>& u, double T) {
+    st_.fields[Fi::n][i] = n;
+    for (int a = 0; a < D; ++a) st_.fields[Fi::u0 + a][i] = u[a];
+    st_.fields[Fi::T][i] = T;
+  }
+  double n_at(std::size_t i) const { return st_.fields[Fi::n][i]; }
+  double T_at(std::size_t i) const { return st_.fields[Fi::T][i]; }
+  double u_at(std::size_t i, int a) const { return st_.fields[Fi::u0 + a][i]; }
+
+  /// Mean column mass (trapezoidal rule in z, nodes on the walls).
+  double column_mass() const { return column_integral(st_.fields[Fi::n].data()); }
+
+  /// Horizontally averaged Π_zz = p - τ_zz at the plate and the ceiling, from the
+  /// current state (boundary conditions applied).
+  WallStress wall_stress() const {
+    WallStress w;
+    const int nz = grid_.nz();
+    for (const auto& c : cols_) {
+      w.plate += node_stress<kBottom>(c, 0);
+      w.ceiling += node_stress<kTop>(c, nz - 1);
+    }
+    w.plate /= static_cast<double>(cols_.size());
+    w.ceiling /= static_cast<double>(cols_.size());
+    return w;
+  }
+
+  /// Column momentum P = <∫ n u_z dz> (trapezoid, mean over columns), plate frame.
+  double momentum() const { return momentum(st_.fields); }
+  /// Zero the momentum budget (Diagnostics::momentum) and start a new window here.
+  void reset_momentum_budget() {
+    diag_.momentum = MomentumBudget{};
+    diag_.momentum.start = momentum();
+  }
+
+  /// Rescale the density to the mass target with the §4.4 weight (used after the IC).
+  void renormalise() { renormalise_mass(true); }
+  void apply_boundary_conditions() { apply_bc(); }
+  /// The §4.4 low-density smoothing of u and T alone (step 1 of a step; for tests).
+  void smooth() { smooth_low_density(); }
+
+  /// One time step, not beyond t_stop; geff(t) is the effective gravity. Returns the
+  /// step used.
+  template <class Gravity>
+  double step(double t_stop, const Gravity& gravity) {
+    const double geff = gravity(st_.time);
+    const auto& rc = prm_.reference;
+    // the momentum budget (a diagnostic): P before and after each stage
+    const bool budget = rc.momentum_budget;
+    MomentumBudget& mb = diag_.momentum;
+    double P = budget ? momentum(st_.fields) : 0.0;
+    const auto book = [&](double& entry, const std::array<Array, nf>& f) {
+      const double Pn = momentum(f);
+      entry += Pn - P;
+      P = Pn;
+    };
+    // 1. low-density smoothing of u and T
+    if (rc.smoothing) smooth_low_density();
+    // 2. temperature positivity (the smoothing has counted T < 0 per column)
+    const bool negative = clip_temperature(rc.smoothing);
+    if (budget) {
+      const double w = smoothing_to_walls();  // what the flux form gave the walls, booked apart
+      mb.smoothing_walls -= w;
+      P -= w;
+      book(mb.smoothing, st_.fields);
+    }
+    // 3. mass renormalisation
+    if (rc.renormalise_mass) renormalise_mass(false);
+    // 4. boundary conditions
+    apply_bc();
+    if (budget) book(mb.renormalisation, st_.fields);
+    // 5. closures, fluxes (pass A) and the time step
+    Reductions red = pass_a();
+    check_finite(red);
+    const auto [dt_used, land] = next_step(red, t_stop);
+    const double walls = accumulate_stress(dt_used);
+    // tendencies and the Euler update (pass B); for the budget in three sweeps (the
+    // dissipations read only the old state, so the result is the same)
+    if (!budget) {
+      pass_b(dt_used, geff, kAllParts);
+    } else {
+      const double weight = -dt_used * geff * column_mass();
+      mb.walls += walls;
+      mb.gravity += weight;
+      mb.time += dt_used;
+      pass_b(dt_used, geff, kNodes);
+      P += walls + weight;  // so that `update` is what the update adds beyond them
+      book(mb.update, next_);
+      pass_b(dt_used, geff, kDensityDissipation);
+      book(mb.density_dissipation, next_);
+      pass_b(dt_used, geff, kOtherDissipation);
+      book(mb.other_dissipation, next_);
+    }
+    // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
+    if (negative) emergency_smoothing();
+    if (budget) book(mb.emergency, next_);
+    // 7. density floor, then the boundary conditions again so that the stored state
+    //    satisfies them (output, diagnostics)
+    for (int f = 0; f < nf; ++f) std::swap(st_.fields[f], next_[f]);
+    apply_density_floor();
+    apply_bc();
+    if (budget) book(mb.floor, st_.fields);
+    st_.time = land ? t_stop : st_.time + dt_used;
+    ++st_.steps;
+    return dt_used;
+  }
+
+ private:
+  struct Reductions {
+    double diff = 0.0, cool = 0.0, umax = 0.0, probe = 0.0;
+    void combine(const Reductions& o) {
+      diff = std::max(diff, o.diff);
+      cool = std::max(cool, o.cool);
+      umax = std::max(umax, o.umax);
+      probe += o.probe;
+    }
+  };
+  template <class T>
+  struct Red {
+    T diff = T(0.0), cool = T(0.0), umax = T(0.0), probe = T(0.0);
+  };
+
+  /// The §4.3 step from pass A's reductions: the controller's Δt (step::AdaptiveEuler,
+  /// stored in State::dt) and the step used, truncated to land on t_stop (`land`).
+  std::pair<double, bool> next_step(const Reductions& red, double t_stop) {
+    const auto& rc = prm_.reference;
+    const double dtD =
+        (compact_ ? rc.c_diffusive_compact : rc.c_diffusive) * hmin_ * hmin_ / red.diff;
+    const double dtA = rc.c_advective * hmin_ / red.umax;
+    const double dtG = rc.c_cooling / red.cool;
+    diag_.dt_diffusive = dtD;
+    diag_.dt_advective = dtA;
+    diag_.dt_cooling = dtG;
+    const double target = std::max(std::min({dtD, dtA, dtG}), rc.dt_min);
+    const double dt = step::AdaptiveEuler::next_dt(st_.dt, target, rc.dt_growth, rc.dt_max);
+    st_.dt = dt;  // the controller's value; a truncated last step does not touch it
+    if (dt >= t_stop - st_.time) return {t_stop - st_.time, true};
+    return {dt, false};
+  }
+  /// The mean column's n u_z the flux-form smoothing gave the walls in this step.
+  double smoothing_to_walls() const {
+    double w = 0.0;
+    if (prm_.reference.smoothing && prm_.reference.momentum_conserving_smoothing) {
+      for (double x : to_walls_) w += x;
+      w *= grid_.dz() / static_cast<double>(cols_.size());
+    }
+    return w;
+  }
+
+  // ------------------------------------------------------------ difference operators
+  template <class T, int W>
+  T dz(const double* X, std::size_t i) const noexcept {
+    const double c = c2h_[vz];
+    if constexpr (W == kInterior) {
+      return (simd::load<T>(X + i + 1) - simd::load<T>(X + i - 1)) * T(c);
+    } else if constexpr (W == kBottom) {
+      return T((-3.0 * X[i] + 4.0 * X[i + 1] - X[i + 2]) * c);
+    } else {
+      return T((3.0 * X[i] - 4.0 * X[i - 1] + X[i - 2]) * c);
+    }
+  }
+  /// ∂_axis X at vertical index k of column col.
+  template <class T, int W, int axis>
+  T d(const double* X, const Column<D>& col, std::size_t k) const noexcept {
+    if constexpr (axis == vz) {
+      return dz<T, W>(X, col.base + k);
+    } else {
+      return (simd::load<T>(X + col.plus[axis] + k) - simd::load<T>(X + col.minus[axis] + k)) *
+             T(c2h_[axis]);
+    }
+  }
+
+  template <class T, int W>
+  void node_a(const Column<D>& col, std::size_t k, Red<T>& red);
+  template <class T>
+  static void fold(Reductions& r, const Red<T>& x) {
+    r.diff = std::max(r.diff, simd::Io<T>::reduce_max(x.diff));
+    r.cool = std::max(r.cool, simd::Io<T>::reduce_max(x.cool));
+    r.umax = std::max(r.umax, simd::Io<T>::reduce_max(x.umax));
+    r.probe += simd::Io<T>::reduce_sum(x.probe);
+  }
+
+  /// Runs f(where, k, T{}) on every node of a column: the wall nodes on double, the
+  /// interior in batches (kernels::for_batches).
+  template <class F>
+  void column_loop(F&& f) const {
+    const std::size_t top = static_cast<std::size_t>(grid_.nz() - 1);
+    f(std::integral_constant<int, kBottom>{}, std::size_t{0}, 0.0);
+    kernels::for_batches<Simd, Arch>(std::size_t{1}, top, [&](std::size_t k, auto x) {
+      f(std::integral_constant<int, kInterior>{}, k, x);
+    });
+    f(std::integral_constant<int, kTop>{}, top, 0.0);
+  }
+
+  Reductions pass_a();
+  template <class T, int W>
+  void node_b(const Column<D>& col, std::size_t k, double dt, double geff);
+  double momentum(const std::array<Array, nf>& f) const {
+    const double* n = f[Fi::n].data();
+    const double* u = f[Fi::uz].data();
+    budget_.resize(grid_.size());
+    for (std::size_t i = 0; i < budget_.size(); ++i) budget_[i] = n[i] * u[i];
+    return column_integral(budget_.data());
+  }
+
+  // parts of pass B (a mask), for the momentum budget
+  static constexpr unsigned kNodes = 1, kDensityDissipation = 2, kOtherDissipation = 4,
+                            kAllParts = 7;
+  void pass_b(double dt, double geff, unsigned parts);
+  void horizontal_density_dissipation(const Column<D>& col, double dt);
+  /// Fourth-difference dissipation of n along z (ReferenceControls::density_dissipation) in
+  /// the column at `base`, added to its Euler update. Face fluxes d_{k+1/2} for
+  /// k = 1 ... nz-3, and with ReferenceControls::density_dissipation_at_walls (the
+  /// default) also the faces next to the walls (vertical_dissipation's ghost closure);
+  /// either way the trapezoid mass is conserved exactly. 2Δz mode: decay rate 16 ε₄ λ/Δz;
+  /// stable for Δt <= Δz/(8 ε₄ λ).
+  void density_dissipation(std::size_t base, double dt) {
+    vertical_dissipation(Fi::n, base, dt, eps4_, eps4_walls_);
+  }
+
+  void vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls = false,
+                            double kappa2 = 0.0);
+
+  // ------------------------------------------------------------ stabilisation
+  int nthreads() const {
+#if defined(_OPENMP)
+    return threads_ > 0 ? threads_ : omp_get_max_threads();
+#else
+    return 1;
+#endif
+  }
+
+  /// The §4.4 smoothing weight s = exp(-rate n) over an array (batches on the SIMD path,
+  /// std::exp on the scalar one).
+  void smoothing_weights(const double* n, double* out, std::size_t N) const {
+    const double rate = prm_.reference.smoothing_rate;
+    kernels::for_batches<Simd, Arch>(std::size_t{0}, N, [&](std::size_t i, auto x) {
+      simd::store(out + i, kernels::smoothing_weight(simd::load<decltype(x)>(n + i), rate));
+    });
+  }
+
+  void smooth_low_density();
+  void smooth_u_flux_form(double* F);
+  std::pair<std::uint64_t, std::size_t> clamp_below(double* x, double bound, double value) const;
+  bool clip_temperature(bool counted);
+  double column_integral(const double* x) const;
+  /// dz × the mean of per-column sums, added in column order.
+  double mean_of_columns(const double* sums) const {
+    double total = 0.0;
+    for (std::size_t c = 0; c < cols_.size(); ++c) total += sums[c];
+    return total * grid_.dz() / static_cast<double>(cols_.size());
+  }
+
+  void renormalise_mass(bool initial);
+  void apply_bc();
+  void emergency_smoothing();
+  void apply_density_floor();
+  template <int W>
+  double node_stress(const Column<D>& col, std::size_t k) const;
+  double accumulate_stress(double dt);
+  void check_finite(const Reductions& r);
+  void fault(const std::string& what) {
+    if (prm_.stop_on_fault) throw SolverFault("shaken::hydro: " + what);
+  }
+
+  P prm_{};
+  Grid<D> grid_{};
+  std::vector<Column<D>> cols_;
+  State<D> st_;
+  Diagnostics diag_;
+  std::array<Array, nf> next_;
+  Array p_, src_, tmp1_, s_, a_;
+  std::array<Array, D> su_;  // the flux-form smoothing's horizontal passes (D > 1)
+  std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
+  std::vector<std::uint32_t> negative_;  // per column: T < 0 nodes after the smoothing
+  std::array<Array, ntau> tau_;
+  std::array<Array, D> q_;
+  // compact vertical diffusion: coefficients and remainders of the vertical fluxes
+  std::array<Array, D> cz_;
+  std::array<Array, D> rz_;
+  Array kap_, lam_, lamh_;  // lamh_: λ_h of the horizontal density dissipation
+  mutable Array budget_;    // n u_z for the momentum budget
+  bool compact_ = false;
+  bool eps4_walls_ = false;
+  double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0, eps2t_ = 0.0;
+  std::array<double, D> c2h_{};
+  double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
+  int threads_ = 0;
+};
+
+}  // namespace detail
+
+}  // namespace shaken::hydro
+
+#include "shaken/hydro/reference/passes.hpp"
+#include "shaken/hydro/reference/stabilisation.hpp"

@@ -1,0 +1,307 @@
+#pragma once
+// Scheme R's stabilisation (reference/engine.hpp), physics.md §4.4: the low-density
+// smoothing (blend and flux form), the temperature clip, the mass renormalisation, the
+// emergency smoothing, the density floor, the boundary conditions and the fault check.
+
+#include "shaken/hydro/reference/engine.hpp"
+
+namespace shaken::hydro::detail {
+
+#define SHAKEN_REF_TEMPLATE template <int D, class Model, bool Simd, class Arch>
+#define SHAKEN_REF ReferenceEngine<D, Model, Simd, Arch>
+
+/// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
+/// separable three-point filter along z, y and x (periodic; filter_column); u by default
+/// in momentum-conserving flux form instead (smooth_u_flux_form). One parallel
+/// region; every `omp for` and `omp single` ends in a barrier, so each stage sees the
+/// previous one complete.
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::smooth_low_density() {
+  const int nz = grid_.nz();
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  const std::size_t N = grid_.size();
+  constexpr std::size_t block = 64 * B::size;  // keeps the batch boundaries global
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
+  constexpr double third = 1.0 / 3.0;
+  const double* s = s_.data();
+  const bool conservative = prm_.reference.momentum_conserving_smoothing;
+  [[maybe_unused]] const int nt = nthreads();
+  SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
+    SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+    for (std::ptrdiff_t j = 0; j < nb; ++j) {
+      const std::size_t b = static_cast<std::size_t>(j) * block;
+      const std::size_t m = std::min(block, N - b);
+      const double* n = st_.fields[Fi::n].data() + b;
+      smoothing_weights(n, s_.data() + b, m);
+      if (conservative)  // the flux form's a_i = n_i s_i / 3
+        for (std::size_t i = 0; i < m; ++i) a_[b + i] = third * n[i] * s[b + i];
+    }
+    std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
+    if (conservative) smooth_u_flux_form(h.data());  // u; h as the kernels' scratch
+    // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
+    // reads only X), blended into tmp1_, and the arrays swapped. T < 0 counted per column
+    // on the way (for clip_temperature, which then reads only columns with hits).
+    for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
+      const double* x = st_.fields[f].data();
+      double* o = tmp1_.data();
+      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+      for (std::ptrdiff_t c = 0; c < nc; ++c) {
+        const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
+        filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
+        std::uint32_t neg = 0;
+        for (int k = 0; k < nz; ++k) {
+          const double y = x[b + k] + s[b + k] * (bar[k] - x[b + k]);
+          o[b + k] = y;
+          neg += y < 0.0 ? 1u : 0u;
+        }
+        if (f == Fi::T) negative_[cc] = neg;
+      }
+      SHAKEN_HYDRO_PRAGMA(omp single)
+      std::swap(st_.fields[f], tmp1_);
+    }
+  }
+}
+
+/// The momentum-conserving low-density smoothing of u (ReferenceControls::
+/// momentum_conserving_smoothing; kernels and formula in detail/smoothing.hpp), each
+/// component along x, y, z in turn. The components are independent, so one sweep takes
+/// all of them: along each horizontal axis from the fields into su_ (swapped back), the
+/// last horizontal axis and z in the same column loop; along z in place. A node whose
+/// neighbours are denser is smoothed exactly as by [RC]'s blend u + s (ū − u) (weight
+/// s_i/3 per face), and the denser neighbours take up the momentum it gives away (weight
+/// a_thin/n_dense, small); on a uniform n it is [RC]'s blend. A face's weight is at most
+/// n_i/3 for either of its nodes, so node i's weights sum to at most 2/3: each stage is a
+/// convex average (no new extrema). Along z the faces next to the walls carry u_z's
+/// exchange with the wall node (u_z = 0 there; without it, and with min(a_i, a_{i+1}) as
+/// the face weight, a thin node between the plate's dense gas and the layer is left
+/// undamped and its u_z grows into the odd-even fault of docs/hydro.md, S = 50, Γ = 2.84
+/// at f t = 1.05), and nothing for the tangential components (free slip); the wall nodes
+/// are left to the boundary conditions. Called inside the parallel region of
+/// smooth_low_density (orphaned `omp for`); F is nz values of the thread's scratch.
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::smooth_u_flux_form(double* F) {
+  const int nz = grid_.nz();
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  const double* n = st_.fields[Fi::n].data();
+  const double* a = a_.data();
+  const auto along_z = [&](std::size_t c, int f, double* x) {
+    const double w = smooth_faces_along<Simd, Arch>(nz, n + cols_[c].base, a + cols_[c].base,
+                                                    x, f == vz, F);
+    if (f == vz) to_walls_[c] = w;
+  };
+  if constexpr (D == 1) {
+    for (int f = 0; f < D; ++f) along_z(0, f, st_.fields[Fi::u0 + f].data());
+  } else {
+    for (int axis = 0; axis < D - 1; ++axis) {
+      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
+      for (std::ptrdiff_t c = 0; c < nc; ++c) {
+        const std::size_t cc = static_cast<std::size_t>(c);
+        const Column<D>& col = cols_[cc];
+        const std::size_t b = col.base, bp = col.plus[axis], bm = col.minus[axis];
+        std::array<const double*, D> x0, xp, xm;
+        std::array<double*, D> o;
+        for (int f = 0; f < D; ++f) {
+          const double* x = st_.fields[Fi::u0 + f].data();
+          x0[f] = x + b;
+          xp[f] = x + bp;
+          xm[f] = x + bm;
+          o[f] = su_[f].data() + b;
+        }
+        smooth_faces_across<D, Simd, Arch>(nz, n + b, n + bp, n + bm, a + b, a + bp, a + bm,
+                                           x0, xp, xm, o);
+        if (axis == D - 2)
+          for (int f = 0; f < D; ++f) along_z(cc, f, o[f]);
+      }
+      SHAKEN_HYDRO_PRAGMA(omp single)
+      for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
+    }
+  }
+}
+
+/// Sets every x[i] < bound to `value` (columns in parallel); returns the number of
+/// cells reset and the lowest such index (size() if none).
+SHAKEN_REF_TEMPLATE
+std::pair<std::uint64_t, std::size_t> SHAKEN_REF::clamp_below(double* x, double bound, double value) const {
+  const std::size_t N = grid_.size();
+  const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  std::uint64_t hits = 0;
+  std::size_t first = N;
+  [[maybe_unused]] const int nt = nthreads();
+  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static) reduction(+ : hits) reduction(min : first))
+  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+    const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+    // a branch-free count first (it vectorises; most columns of most steps have no hit),
+    // the reset only in a column that has hits
+    std::uint64_t h = 0;
+    for (std::size_t i = b; i < b + nz; ++i) h += x[i] < bound ? 1u : 0u;
+    if (h == 0) continue;
+    hits += h;
+    for (std::size_t i = b; i < b + nz; ++i)
+      if (x[i] < bound) {
+        first = std::min(first, i);
+        x[i] = value;
+      }
+  }
+  return {hits, first};
+}
+
+/// T < 0 set to the clip value; `counted`: the smoothing has counted the T < 0 nodes of
+/// each column (negative_), so only columns with hits are read (the same result).
+SHAKEN_REF_TEMPLATE
+bool SHAKEN_REF::clip_temperature(bool counted) {
+  double* T = st_.fields[Fi::T].data();
+  const double clip = prm_.reference.temperature_clip;
+  std::uint64_t hits = 0;
+  std::size_t first = grid_.size();
+  if (counted) {
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      if (negative_[c] == 0) continue;
+      hits += negative_[c];
+      for (std::size_t i = cols_[c].base; i < cols_[c].base + nz; ++i)
+        if (T[i] < 0.0) {
+          first = std::min(first, i);
+          T[i] = clip;
+        }
+    }
+  } else {
+    std::tie(hits, first) = clamp_below(T, 0.0, clip);
+  }
+  if (hits == 0) return false;
+  kernels::note_first(diag_.negative_T, st_.time, first);
+  ++diag_.negative_T.count;
+  return true;
+}
+
+/// Mean over columns of the trapezoid integral in z. Per-column sums in parallel, then
+/// added in column order, so the result does not depend on the thread count.
+SHAKEN_REF_TEMPLATE
+double SHAKEN_REF::column_integral(const double* x) const {
+  const int nz = grid_.nz();
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  std::vector<double> per_column(cols_.size());
+  double* sums = per_column.data();
+  [[maybe_unused]] const int nt = nthreads();
+  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+    const double* xc = x + cols_[static_cast<std::size_t>(c)].base;
+    double s = 0.5 * (xc[0] + xc[nz - 1]);
+    for (int k = 1; k < nz - 1; ++k) s += xc[k];
+    sums[c] = s;
+  }
+  return mean_of_columns(sums);
+}
+
+/// Adds f w to n, with w = n exp(-100 (n - n_half)^2) (largest in the layer), so that the
+/// column mass is the target again. One sweep computes w and, from the column just
+/// written (in L1), the column integrals of n and w — in the order of column_integral,
+/// so the result is that of the separate integrals bit for bit; a second adds f w.
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::renormalise_mass(bool initial) {
+  double* n = st_.fields[Fi::n].data();
+  const double nhalf = kernels::renormalisation_centre<Model>();
+  const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  [[maybe_unused]] const int nt = nthreads();
+  double* w = tmp1_.data();
+  std::vector<double> sums(2 * cols_.size());
+  double* sn = sums.data();
+  double* sw = sn + cols_.size();
+  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+    const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+    kernels::for_batches<Simd, Arch>(b, b + nz, [&](std::size_t i, auto v) {
+      simd::store(w + i, kernels::renormalisation_weight(simd::load<decltype(v)>(n + i), nhalf));
+    });
+    const double *ncol = n + b, *wcol = w + b;
+    double a = 0.5 * (ncol[0] + ncol[nz - 1]), e = 0.5 * (wcol[0] + wcol[nz - 1]);
+    for (std::size_t q = 1; q + 1 < nz; ++q) {
+      a += ncol[q];
+      e += wcol[q];
+    }
+    sn[c] = a;
+    sw[c] = e;
+  }
+  const double m = mean_of_columns(sn);
+  const double target = st_.mass_target;
+  if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
+    fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " +
+          std::to_string(target) + ")");
+  }
+  const double deficit = target - m;
+  diag_.last_mass_correction = deficit;
+  if (!initial)
+    diag_.max_abs_mass_correction = std::max(diag_.max_abs_mass_correction, std::abs(deficit));
+  const double W = mean_of_columns(sw);
+  if (!(W > 0.0)) return;
+  const double f = deficit / W;
+  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
+  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+    const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
+    for (std::size_t i = b; i < b + nz; ++i) n[i] += f * w[i];
+  }
+}
+
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::emergency_smoothing() {
+  const int nz = grid_.nz();
+  std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
+  for (int f = 0; f < nf; ++f) {
+    const double* x = st_.fields[f].data();  // the old fields (before the update)
+    double* y = next_[f].data();
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      const std::size_t b = cols_[c].base;
+      filter_column(cols_, c, nz, x, 0.01 / 1.02, 0.25, 0.25, h.data(), bar.data());
+      for (int k = 0; k < nz; ++k) y[b + k] += bar[k] - x[b + k];
+    }
+  }
+}
+
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::apply_density_floor() {
+  const double fl = prm_.reference.density_floor;
+  const auto [hits, first] = clamp_below(st_.fields[Fi::n].data(), fl, fl);
+  if (hits) {
+    kernels::note_first(diag_.density_floor, st_.time, first);
+    diag_.density_floor.count += hits;
+  }
+}
+
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::check_finite(const Reductions& r) {
+  if (std::isfinite(r.probe) && std::isfinite(r.diff)) return;
+  const kernels::NonFinite bad = kernels::first_non_finite(st_.fields, grid_.size());
+  if (!bad.found) return;
+  kernels::record_non_finite(diag_, bad, st_.time);
+  static const char* names[] = {"n", "u0", "u1", "u2", "T"};
+  const int f = bad.field;
+  const char* nm = f == Fi::n ? "n" : (f == Fi::T ? "T" : names[f]);
+  const std::size_t i = bad.cell;
+  fault(std::string("non-finite ") + nm + " at cell " + std::to_string(i) + " (z = " +
+        std::to_string(grid_.z(static_cast<int>(i % grid_.nz()))) + ") at t = " +
+        std::to_string(st_.time) + ", step " + std::to_string(st_.steps));
+}
+
+SHAKEN_REF_TEMPLATE
+void SHAKEN_REF::apply_bc() {
+  const int nz = grid_.nz();
+  for (const auto& c : cols_) {
+    double* uz = st_.fields[Fi::uz].data() + c.base;
+    uz[0] = 0.0;
+    uz[nz - 1] = 0.0;
+    for (int f = Fi::u0; f < Fi::uz; ++f) {  // free slip
+      double* x = st_.fields[f].data() + c.base;
+      x[0] = (4.0 * x[1] - x[2]) / 3.0;
+      x[nz - 1] = (4.0 * x[nz - 2] - x[nz - 3]) / 3.0;
+    }
+    double* t = st_.fields[Fi::T].data() + c.base;  // adiabatic
+    t[0] = std::max(0.0, (4.0 * t[1] - t[2]) / 3.0);
+    t[nz - 1] = std::max(0.0, (4.0 * t[nz - 2] - t[nz - 3]) / 3.0);
+  }
+}
+
+#undef SHAKEN_REF
+#undef SHAKEN_REF_TEMPLATE
+
+}  // namespace shaken::hydro::detail
