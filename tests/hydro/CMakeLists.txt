@@ -17,3 +17,4 @@ shaken_add_tests(hydro_muscl_kernel_tests LABEL hydro SOURCES test_muscl_kernels
 shaken_add_tests(hydro_m_vs_r_tests LABEL validation SOURCES test_m_vs_r.cpp)
 shaken_add_tests(hydro_watchdog_tests LABEL hydro SOURCES test_watchdog.cpp)
 shaken_add_tests(hydro_start_tests LABEL hydro SOURCES test_start.cpp)
+shaken_add_tests(hydro_policy_tests LABEL hydro SOURCES test_policies.cpp)
