@@ -6,6 +6,9 @@
 //   BM_M_primitives  the per-cell pass (u, T from the conserved fields, closures, c_s):
 //                    counter `cells` = cells/s;
 //   BM_M_step        the whole step: counter `cell_updates` (one RK stage of one cell)/s.
+// Each on scheme::Muscl (flux and limiter chosen at run time, dispatched once per line
+// through a member pointer), scheme::MusclScalar, and scheme::MusclWith<Hll,
+// MonotonizedCentral> (the same pair named at compile time, label "fixed").
 // Scheme R's pass-A node kernel is private to its engine; its whole step is timed in
 // bench_hydro (BM_R_column).
 #include <benchmark/benchmark.h>
@@ -31,9 +34,12 @@ Column<Scheme> developed(RiemannFlux flux = RiemannFlux::hll) {
   return s;
 }
 
+using Fixed = scheme::MusclWith<flux::Hll, limiter::MonotonizedCentral>;
+
 template <class Scheme>
-const char* label() {
-  return std::is_same_v<Scheme, scheme::Muscl> ? xsimd::default_arch::name() : "scalar";
+std::string label() {
+  if (std::is_same_v<Scheme, scheme::MusclScalar>) return "scalar";
+  return std::string(xsimd::default_arch::name()) + (std::is_same_v<Scheme, Fixed> ? " fixed" : "");
 }
 }  // namespace
 
@@ -47,10 +53,11 @@ static void BM_M_face_flux(benchmark::State& state) {
   }
   state.counters["faces"] = benchmark::Counter(static_cast<double>(s.grid().nz() + 1),
                                                benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(std::string(label<Scheme>()) + (state.range(0) == 0 ? " hll" : " rusanov"));
+  state.SetLabel(label<Scheme>() + (state.range(0) == 0 ? " hll" : " rusanov"));
 }
 BENCHMARK_TEMPLATE(BM_M_face_flux, scheme::Muscl)->Arg(0)->Arg(1);
 BENCHMARK_TEMPLATE(BM_M_face_flux, scheme::MusclScalar)->Arg(0)->Arg(1);
+BENCHMARK_TEMPLATE(BM_M_face_flux, Fixed)->Arg(0);
 
 template <class Scheme>
 static void BM_M_primitives(benchmark::State& state) {
@@ -80,5 +87,6 @@ static void BM_M_step(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_M_step, scheme::Muscl);
 BENCHMARK_TEMPLATE(BM_M_step, scheme::MusclScalar);
+BENCHMARK_TEMPLATE(BM_M_step, Fixed);
 
 BENCHMARK_MAIN();

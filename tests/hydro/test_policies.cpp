@@ -128,10 +128,12 @@ void check_flux() {
     for (int f = 0; f < N; ++f) {
       double expect;
       if constexpr (std::is_same_v<R, flux::Hll>) {
-        const double SL = std::min(L.un - L.c, Rs.un - Rs.c), SR = std::max(L.un + L.c, Rs.un + Rs.c);
+        const double SL = std::min(L.un - L.c, Rs.un - Rs.c),
+                     SR = std::max(L.un + L.c, Rs.un + Rs.c);
         expect = SL >= 0.0 ? L.F[f]
-                 : SR <= 0.0 ? Rs.F[f]
-                             : (SR * L.F[f] - SL * Rs.F[f] + SL * SR * (Rs.U[f] - L.U[f])) / (SR - SL);
+                 : SR <= 0.0
+                     ? Rs.F[f]
+                     : (SR * L.F[f] - SL * Rs.F[f] + SL * SR * (Rs.U[f] - L.U[f])) / (SR - SL);
       } else {
         const double S = std::max(std::abs(L.un) + L.c, std::abs(Rs.un) + Rs.c);
         expect = 0.5 * (L.F[f] + Rs.F[f]) - 0.5 * S * (Rs.U[f] - L.U[f]);
@@ -284,8 +286,8 @@ TEST_CASE_TEMPLATE("scheme::MusclWith<Flux, Limiter> equals the run-time choice 
   constexpr int D = Dc::value;
   check_same_as_runtime<D, scheme::MusclWith<flux::Hll, limiter::MonotonizedCentral>>(
       RiemannFlux::hll, Limiter::monotonized_central);
-  check_same_as_runtime<D, scheme::MusclWith<flux::Rusanov, limiter::VanLeer>>(
-      RiemannFlux::rusanov, Limiter::van_leer);
+  check_same_as_runtime<D, scheme::MusclWith<flux::Rusanov, limiter::VanLeer>>(RiemannFlux::rusanov,
+                                                                               Limiter::van_leer);
   check_same_as_runtime<D, scheme::MusclWith<flux::Hll, limiter::Minmod>>(RiemannFlux::hll,
                                                                           Limiter::minmod);
 }

@@ -29,8 +29,10 @@ template <class R>
 concept RiemannSolver = requires(const FaceState<double, 3>& s, double (&F)[3],
                                  const FaceState<xsimd::batch<double>, 5>& b,
                                  xsimd::batch<double> (&G)[5]) {
-  { R::flux(s, s, F) } noexcept;
-  { R::flux(b, b, G) } noexcept;
+  { R::flux(s, s, F) }
+  noexcept;
+  { R::flux(b, b, G) }
+  noexcept;
 };
 
 }  // namespace shaken::hydro::flux

@@ -24,8 +24,13 @@ inline T smoothing_blend(const T& x, const T& s, const T& bar) noexcept {
 /// n_half of the renormalisation weight (ν ≈ ν_max/2: 0.6207 for spheres).
 template <class Model>
 inline double renormalisation_centre() noexcept {
-  if constexpr (requires { Model::nu_max; Model::volume; }) return 0.5 * Model::nu_max / Model::volume;
-  else return 0.5;
+  if constexpr (requires {
+                  Model::nu_max;
+                  Model::volume;
+                })
+    return 0.5 * Model::nu_max / Model::volume;
+  else
+    return 0.5;
 }
 
 template <class T>

@@ -16,8 +16,10 @@ namespace shaken::hydro::limiter {
 
 template <class L>
 concept SlopeLimiter = requires(const double& a, const xsimd::batch<double>& b) {
-  { L::slope(a, a) } noexcept -> std::same_as<double>;
-  { L::slope(b, b) } noexcept -> std::same_as<xsimd::batch<double>>;
+  { L::slope(a, a) }
+  noexcept->std::same_as<double>;
+  { L::slope(b, b) }
+  noexcept->std::same_as<xsimd::batch<double>>;
 };
 
 namespace detail {

@@ -170,8 +170,9 @@ class MusclEngine {
   template <class T>
   void cell_primitives(const std::array<Array, nf>& U, std::size_t i);
   void primitives(const std::array<Array, nf>& U) {
-    kernels::for_batches<Simd, Arch>(std::size_t{0}, grid_.size(),
-                                     [&](std::size_t i, auto x) { cell_primitives<decltype(x)>(U, i); });
+    kernels::for_batches<Simd, Arch>(std::size_t{0}, grid_.size(), [&](std::size_t i, auto x) {
+      cell_primitives<decltype(x)>(U, i);
+    });
     if constexpr (D > 1) cell_gradients();
   }
   double stable_dt();
@@ -244,7 +245,7 @@ class MusclEngine {
   std::array<std::vector<double>, nf> flux_;  // face fluxes of the current line
   LB lb_{};                                   // views of buf_, gbuf_, flux_
   using LineFluxes = void (MusclEngine::*)(int, int, double);
-  std::array<LineFluxes, D> line_fluxes_{};   // FromParams: the chosen instantiation per axis
+  std::array<LineFluxes, D> line_fluxes_{};  // FromParams: the chosen instantiation per axis
   double cv_ = 1.5;
   WallStress wall_now_{};
   bool conserve_floor_mass_ = true;

@@ -5,8 +5,8 @@
 
 namespace shaken::hydro::muscl {
 
-#define SHAKEN_MUSCL_TEMPLATE                                                              \
-  template <int D, class Model, step::ExplicitStepper Stepper, bool Simd, class Arch,     \
+#define SHAKEN_MUSCL_TEMPLATE                                                         \
+  template <int D, class Model, step::ExplicitStepper Stepper, bool Simd, class Arch, \
             class Policies>
 #define SHAKEN_MUSCL MusclEngine<D, Model, Stepper, Simd, Arch, Policies>
 
@@ -245,7 +245,8 @@ void SHAKEN_MUSCL::line(std::size_t start, std::size_t stride, int m) {
     for (int f = 0; f < nf; ++f) flux_[f][0] = flux_[f][static_cast<std::size_t>(m)];
   }
   const double inv_h = 1.0 / h;
-  for (int f = 0; f < nf; ++f) add_divergence(rhs_[f].data() + start, stride, m, flux_[f].data(), inv_h);
+  for (int f = 0; f < nf; ++f)
+    add_divergence(rhs_[f].data() + start, stride, m, flux_[f].data(), inv_h);
 }
 
 /// The optional low-density smoothing of u and T (MusclControls::smoothing): [RC]'s blend

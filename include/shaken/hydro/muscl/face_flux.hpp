@@ -34,8 +34,8 @@ struct FaceConstants {
 
 /// p and c_s² at a reconstructed face state, sharing χ when the model can.
 template <class Model, class T>
-inline void pressure_and_sound_speed(const T& n, const T& t, const typename Model::Params& m,
-                                     T& p, T& c2) noexcept {
+inline void pressure_and_sound_speed(const T& n, const T& t, const typename Model::Params& m, T& p,
+                                     T& c2) noexcept {
   if constexpr (requires { Model::template closures_and_rates<T>(n, t, m); }) {
     const auto ls = Model::template closures_and_rates<T>(n, t, m);
     p = ls.cl.p;
@@ -120,7 +120,8 @@ inline void add_viscous_flux(const LineBuffers<D>& lb, std::size_t jf, double h,
 /// The flux through the face(s) starting at flux index jf (cells jf - 1 | jf, buffer
 /// indices jf + 1 and jf + 2) along axis A, into lb.flux.
 template <class T, int D, int A, class Model, flux::RiemannSolver Flux, limiter::SlopeLimiter Lim>
-inline void face_flux(const LineBuffers<D>& lb, std::size_t jf, const FaceConstants<Model>& k) noexcept {
+inline void face_flux(const LineBuffers<D>& lb, std::size_t jf,
+                      const FaceConstants<Model>& k) noexcept {
   const auto L = face_side<T, D, A, Model, Lim>(lb, jf, false, k);
   const auto R = face_side<T, D, A, Model, Lim>(lb, jf, true, k);
   T F[D + 2];

@@ -24,9 +24,9 @@ struct FloorMass {
 
 /// The density floor of one column (at base, nz cells) of the conserved fields U.
 template <int D>
-inline void column_density_floor(std::array<Array, D + 2>& U, std::size_t base, int nz,
-                                 double nfl, double tfl, double cv, bool conserve, double t,
-                                 Diagnostics& diag, FloorMass& mass) {
+inline void column_density_floor(std::array<Array, D + 2>& U, std::size_t base, int nz, double nfl,
+                                 double tfl, double cv, bool conserve, double t, Diagnostics& diag,
+                                 FloorMass& mass) {
   using Fi = FieldIndex<D>;
   constexpr int nf = D + 2;
   double added = 0.0;

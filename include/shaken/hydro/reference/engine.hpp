@@ -30,19 +30,18 @@
 #include <vector>
 
 #include "shaken/hydro/detail/common.hpp"
+#include "shaken/hydro/detail/smoothing.hpp"
+#include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/kernels/batch_loop.hpp"
 #include "shaken/hydro/kernels/faults.hpp"
 #include "shaken/hydro/kernels/low_density.hpp"
 #include "shaken/hydro/kernels/stress.hpp"
-#include "shaken/hydro/detail/smoothing.hpp"
-#include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
 #include "shaken/hydro/simd.hpp"
 #include "shaken/hydro/step.hpp"
 
 namespace shaken::hydro {
-
 
 namespace detail {
 
@@ -61,7 +60,6 @@ class ReferenceEngine {
   ReferenceEngine() = default;
 
   void init(const P& prm, const Grid<D>& g);
-
 
   // ---------------------------------------------------------------- state access
   State<D>& state() noexcept { return st_; }
@@ -342,7 +340,7 @@ class ReferenceEngine {
   Diagnostics diag_;
   std::array<Array, nf> next_;
   Array p_, src_, tmp1_, s_, a_;
-  std::array<Array, D> su_;  // the flux-form smoothing's horizontal passes (D > 1)
+  std::array<Array, D> su_;       // the flux-form smoothing's horizontal passes (D > 1)
   std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
   std::vector<std::uint32_t> negative_;  // per column: T < 0 nodes after the smoothing
   std::array<Array, ntau> tau_;

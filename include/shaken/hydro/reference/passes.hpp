@@ -37,8 +37,7 @@ void SHAKEN_REF::init(const P& prm, const Grid<D>& g) {
   tmp1_.assign(N, 0.0);
   s_.assign(N, 0.0);
   a_.assign(prm.reference.momentum_conserving_smoothing ? N : 0, 0.0);
-  for (auto& u : su_)
-    u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
+  for (auto& u : su_) u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
   to_walls_.assign(cols_.size(), 0.0);
   negative_.assign(cols_.size(), 0);
   for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
@@ -63,9 +62,7 @@ void SHAKEN_REF::node_a(const Column<D>& col, std::size_t k, Red<T>& red) {
   const Closures<T>& cl = ls.cl;
   T du[D][D];  // du[a][b] = ∂_b u_a
   static_for<D>([&](auto a) {
-    static_for<D>([&](auto b) {
-      du[a][b] = d<T, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
-    });
+    static_for<D>([&](auto b) { du[a][b] = d<T, W, b>(st_.fields[Fi::u0 + a].data(), col, k); });
   });
   T div = du[0][0];
   for (int a = 1; a < D; ++a) div = div + du[a][a];
@@ -87,9 +84,7 @@ void SHAKEN_REF::node_a(const Column<D>& col, std::size_t k, Red<T>& red) {
     simd::store(q_[a].data() + i, -(cl.kappa * d<T, W, a>(st_.fields[Fi::T].data(), col, k)));
   });
   if (eps4_ > 0.0 || eps4v_ > 0.0 || eps2t_ > 0.0)
-    simd::store(lam_.data() + i,
-                abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) +
-                    sqrt(ls.c2));
+    simd::store(lam_.data() + i, abs(simd::load<T>(st_.fields[Fi::uz].data() + i)) + sqrt(ls.c2));
   if constexpr (D > 1) {
     if (eps4h_ > 0.0) {
       T umax = abs(simd::load<T>(st_.fields[Fi::u0].data() + i));
@@ -211,8 +206,7 @@ void SHAKEN_REF::node_b(const Column<D>& col, std::size_t k, double dt, double g
     simd::store(next_[Fi::u0 + a].data() + i, un);
   });
   const T src = simd::load<T>(src_.data() + i);
-  simd::store(next_[Fi::T].data() + i,
-              t + tdt * ((src - divq) * inv_n * T(1.0 / cv_) - adv_T));
+  simd::store(next_[Fi::T].data() + i, t + tdt * ((src - divq) * inv_n * T(1.0 / cv_) - adv_T));
 }
 
 /// The tendencies and the Euler update, column by column; the density dissipation of a
@@ -277,7 +271,8 @@ void SHAKEN_REF::horizontal_density_dissipation(const Column<D>& col, double dt)
 /// ripple or a jump of a positive field, O(Δz²) where it is smooth), ε₄ = max(0, eps − ε₂):
 /// monotone where the sensor fires, the fourth difference elsewhere.
 SHAKEN_REF_TEMPLATE
-void SHAKEN_REF::vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls, double kappa2) {
+void SHAKEN_REF::vertical_dissipation(int fi, std::size_t base, double dt, double eps, bool walls,
+                                      double kappa2) {
   const int nz = grid_.nz();
   const double* x = st_.fields[fi].data() + base;
   const double* l = lam_.data() + base;
@@ -324,7 +319,8 @@ void SHAKEN_REF::vertical_dissipation(int fi, std::size_t base, double dt, doubl
     // wall node changes by 2c f.
     const int t = nz - 2;
     f[0] = 0.5 * (l[0] + l[1]) * (3.0 * x[2] - 4.0 * x[1] + 1.5 * x[0] - 0.5 * x[4]);
-    f[t] = -0.5 * (l[t] + l[t + 1]) * (3.0 * x[t - 1] - 4.0 * x[t] + 1.5 * x[t + 1] - 0.5 * x[t - 3]);
+    f[t] =
+        -0.5 * (l[t] + l[t + 1]) * (3.0 * x[t - 1] - 4.0 * x[t] + 1.5 * x[t + 1] - 0.5 * x[t - 3]);
     o[0] -= 2.0 * c * f[0];
     o[nz - 1] += 2.0 * c * f[t];
   }
@@ -338,9 +334,8 @@ double SHAKEN_REF::node_stress(const Column<D>& col, std::size_t k) const {
   const auto cl = Model::closures(st_.fields[Fi::n][i], st_.fields[Fi::T][i], prm_.model);
   double du[D][D];
   static_for<D>([&](auto a) {
-    static_for<D>([&](auto b) {
-      du[a][b] = d<double, W, b>(st_.fields[Fi::u0 + a].data(), col, k);
-    });
+    static_for<D>(
+        [&](auto b) { du[a][b] = d<double, W, b>(st_.fields[Fi::u0 + a].data(), col, k); });
   });
   double div = 0.0;
   for (int a = 0; a < D; ++a) div += du[a][a];

@@ -85,8 +85,8 @@ void SHAKEN_REF::smooth_u_flux_form(double* F) {
   const double* n = st_.fields[Fi::n].data();
   const double* a = a_.data();
   const auto along_z = [&](std::size_t c, int f, double* x) {
-    const double w = smooth_faces_along<Simd, Arch>(nz, n + cols_[c].base, a + cols_[c].base,
-                                                    x, f == vz, F);
+    const double w =
+        smooth_faces_along<Simd, Arch>(nz, n + cols_[c].base, a + cols_[c].base, x, f == vz, F);
     if (f == vz) to_walls_[c] = w;
   };
   if constexpr (D == 1) {
@@ -107,8 +107,8 @@ void SHAKEN_REF::smooth_u_flux_form(double* F) {
           xm[f] = x + bm;
           o[f] = su_[f].data() + b;
         }
-        smooth_faces_across<D, Simd, Arch>(nz, n + b, n + bp, n + bm, a + b, a + bp, a + bm,
-                                           x0, xp, xm, o);
+        smooth_faces_across<D, Simd, Arch>(nz, n + b, n + bp, n + bm, a + b, a + bp, a + bm, x0, xp,
+                                           xm, o);
         if (axis == D - 2)
           for (int f = 0; f < D; ++f) along_z(cc, f, o[f]);
       }
@@ -121,7 +121,8 @@ void SHAKEN_REF::smooth_u_flux_form(double* F) {
 /// Sets every x[i] < bound to `value` (columns in parallel); returns the number of
 /// cells reset and the lowest such index (size() if none).
 SHAKEN_REF_TEMPLATE
-std::pair<std::uint64_t, std::size_t> SHAKEN_REF::clamp_below(double* x, double bound, double value) const {
+std::pair<std::uint64_t, std::size_t> SHAKEN_REF::clamp_below(double* x, double bound,
+                                                              double value) const {
   const std::size_t N = grid_.size();
   const std::size_t nz = static_cast<std::size_t>(grid_.nz());
   const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
@@ -226,8 +227,8 @@ void SHAKEN_REF::renormalise_mass(bool initial) {
   const double m = mean_of_columns(sn);
   const double target = st_.mass_target;
   if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
-    fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " +
-          std::to_string(target) + ")");
+    fault("column mass " + std::to_string(m) + " left [M/2, 2M] (M = " + std::to_string(target) +
+          ")");
   }
   const double deficit = target - m;
   diag_.last_mass_correction = deficit;
@@ -278,9 +279,9 @@ void SHAKEN_REF::check_finite(const Reductions& r) {
   const int f = bad.field;
   const char* nm = f == Fi::n ? "n" : (f == Fi::T ? "T" : names[f]);
   const std::size_t i = bad.cell;
-  fault(std::string("non-finite ") + nm + " at cell " + std::to_string(i) + " (z = " +
-        std::to_string(grid_.z(static_cast<int>(i % grid_.nz()))) + ") at t = " +
-        std::to_string(st_.time) + ", step " + std::to_string(st_.steps));
+  fault(std::string("non-finite ") + nm + " at cell " + std::to_string(i) +
+        " (z = " + std::to_string(grid_.z(static_cast<int>(i % grid_.nz()))) +
+        ") at t = " + std::to_string(st_.time) + ", step " + std::to_string(st_.steps));
 }
 
 SHAKEN_REF_TEMPLATE

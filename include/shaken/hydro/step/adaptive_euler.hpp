@@ -15,8 +15,10 @@ struct AdaptiveEuler {
   static constexpr std::array<Stage, 1> table{{{0.0, 0.0, 1.0}}};
   /// The controller's next step from the last one and the stable target.
   static double next_dt(double dt, double target, double growth, double dt_max) noexcept {
-    if (dt > target) dt = target;
-    else dt += growth;
+    if (dt > target)
+      dt = target;
+    else
+      dt += growth;
     return std::min(dt, dt_max);
   }
 };

@@ -24,6 +24,7 @@ template <class S>
 concept ExplicitStepper = requires {
   { S::stages } -> std::convertible_to<int>;
   { S::table[0] } -> std::convertible_to<Stage>;
-} && S::stages >= 1 && std::size(S::table) == static_cast<std::size_t>(S::stages);
+}
+&&S::stages >= 1 && std::size(S::table) == static_cast<std::size_t>(S::stages);
 
 }  // namespace shaken::hydro::step
