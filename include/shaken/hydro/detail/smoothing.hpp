@@ -13,6 +13,7 @@
 #include <cassert>
 #include <cstddef>
 
+#include "shaken/hydro/kernels/batch_loop.hpp"
 #include "shaken/hydro/simd.hpp"
 
 namespace shaken::hydro::detail {
@@ -46,13 +47,7 @@ inline void smooth_faces_across(int nz, const double* n0, const double* np, cons
       Io::store(o[f] + k, xi + (fp - fm) / ni);
     }
   };
-  int k = 0;
-  if constexpr (Simd) {
-    using B = xsimd::batch<double, Arch>;
-    constexpr int w = static_cast<int>(B::size);
-    for (; k + w <= nz; k += w) line(k, B{});
-  }
-  for (; k < nz; ++k) line(k, 0.0);
+  kernels::for_batches<Simd, Arch>(0, nz, line);
 }
 
 /// The axis along z of one column, in place on x[0, nz): the interior nodes 1 … nz−2
@@ -76,20 +71,12 @@ inline double smooth_faces_along(int nz, const double* n, const double* a, doubl
     using Io = simd::Io<T>;
     Io::store(x + k, Io::load(x + k) + (Io::load(F + k) - Io::load(F + k - 1)) / Io::load(n + k));
   };
-  const auto sweep = [&](auto&& kernel, int k, int end) {
-    if constexpr (Simd) {
-      using B = xsimd::batch<double, Arch>;
-      constexpr int w = static_cast<int>(B::size);
-      for (; k + w <= end; k += w) kernel(k, B{});
-    }
-    for (; k < end; ++k) kernel(k, 0.0);
-  };
-  sweep(face, 0, nz - 1);
+  kernels::for_batches<Simd, Arch>(0, nz - 1, face);
   if (!wall_faces) {
     F[0] = 0.0;
     F[nz - 2] = 0.0;
   }
-  sweep(node, 1, nz - 1);
+  kernels::for_batches<Simd, Arch>(1, nz - 1, node);
   return F[0] - F[nz - 2];
 }
 
