@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "shaken/hydro/detail/common.hpp"

@@ -4,6 +4,8 @@
 // inviscid flux, then the centred viscous and heat fluxes. Pure: reads one line's buffers
 // (LineBuffers), writes the face's fluxes; on double or an xsimd batch of consecutive faces.
 
+#include <cstddef>
+
 #include "shaken/hydro/flux/concept.hpp"
 #include "shaken/hydro/kernels/stress.hpp"
 #include "shaken/hydro/limiter/concept.hpp"

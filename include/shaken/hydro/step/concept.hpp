@@ -9,6 +9,7 @@
 #include <array>
 #include <concepts>
 #include <cstddef>
+#include <iterator>
 
 namespace shaken::hydro::step {
 
