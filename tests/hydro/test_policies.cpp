@@ -218,7 +218,7 @@ struct WrongTable {
 };
 }  // namespace
 
-TEST_CASE("steppers: tables of order 1, 2, 3; stage weights average exactly; controller") {
+TEST_CASE("steppers: tables of order 1, 2, 3, stage weights that average exactly, the controller") {
   static_assert(step::ExplicitStepper<step::SspRk1> && step::ExplicitStepper<step::SspRk3>);
   static_assert(!step::ExplicitStepper<WrongTable>);
   static_assert(!step::ExplicitStepper<int>);
