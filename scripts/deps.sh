@@ -3,7 +3,7 @@
 # Usage: scripts/deps.sh [build|run|all]   (sourced by test.sh and run.sh)
 set -euo pipefail
 
-shaken_packages_build=(cmake g++ make libeigen3-dev libxsimd-dev doctest-dev libbenchmark-dev
+shaken_packages_build=(cmake g++ make procps libeigen3-dev libxsimd-dev doctest-dev libbenchmark-dev
                        libcli11-dev nlohmann-json3-dev)
 shaken_packages_plot=(python3 python3-matplotlib python3-numpy)
 

@@ -13,7 +13,7 @@
 #      the CPU the command meets (docs/robustness.md),
 #   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_state, fuzz_options, 5 s each; docs/robustness.md),
-#   5. builds the `sanitize` preset (ASan + UBSan, -O2 -g1) and runs the unit suite under it,
+#   5. builds the `sanitize` preset (ASan + UBSan, -O1 -g1) and runs the unit suite under it,
 #   6. waits for the validation of stage 2, prints its log and fails if it failed.
 #   scripts/test.sh           all of it (what CI runs). Timings: docs/robustness.md,
 #                             "The test command's time".
@@ -46,23 +46,35 @@ if [ "$quick" = 1 ]; then
   exit 0
 fi
 
-# Stage 2 in the background; its ctest output goes to a log printed at the end (or at once
-# if a foreground stage fails first, so that nothing it found is hidden).
+# Stage 2 in the background, in the script's own process group (a kill of the group, as a
+# CI timeout sends, reaches it too). Its ctest output goes to a log that is printed however
+# the script ends: on success at the end, and if a foreground stage fails or the script is
+# interrupted, with the validation stopped first and its exit status named, so that nothing
+# it found is hidden.
 vlog=build/test/validation.log
 vpid=
-stop_validation() {
-  if [ -n "$vpid" ] && kill -0 "$vpid" 2>/dev/null; then
-    kill -- -"$vpid" 2>/dev/null || kill "$vpid" 2>/dev/null || true
-    wait "$vpid" 2>/dev/null || true
-    echo "shaken: a stage failed; the validation was stopped. Its log so far:" >&2
-    cat "$vlog" >&2 || true
-  fi
+kill_tree() {   # stop a process, then its descendants, then kill them all, leaves first
+  kill -STOP "$1" 2>/dev/null || return 0
+  local c
+  for c in $(pgrep -P "$1"); do kill_tree "$c"; done
+  kill -KILL "$1" 2>/dev/null || true
 }
-trap stop_validation EXIT
-set -m   # the background stage gets its own process group, so that it can be stopped whole
+end_validation() {
+  [ -n "$vpid" ] || return 0
+  local rc=0
+  if kill -0 "$vpid" 2>/dev/null; then
+    kill_tree "$vpid"
+    echo "shaken: the script is ending early; the background validation was stopped" >&2
+  fi
+  wait "$vpid" 2>/dev/null || rc=$?
+  vpid=
+  echo "shaken: validation log ($vlog; ctest exit status $rc):" >&2
+  cat "$vlog" >&2 || true
+}
+trap end_validation EXIT
+trap 'exit 130' INT TERM HUP
 nice -n 19 ctest --preset validation > "$vlog" 2>&1 &
 vpid=$!
-set +m
 echo "shaken: validation started in the background (nice 19), log $vlog"
 
 ctest --preset test
@@ -82,6 +94,11 @@ trap - EXIT
 cat "$vlog"
 lap "validation (run beside stages 1 and 3-5)"
 if [ "$vrc" != 0 ]; then
-  echo "shaken: the validation failed (ctest exit $vrc)" >&2
+  echo "shaken: the validation failed (ctest exit status $vrc)" >&2
   exit "$vrc"
+fi
+elapsed=$(( $(date +%s) - t0 ))
+if [ "$elapsed" -gt 1800 ]; then
+  echo "shaken: warning: the test command took $elapsed s, over its 30-minute budget" \
+       "(docs/robustness.md, section 8)" >&2
 fi

@@ -96,13 +96,6 @@ TEST_CASE("from S and f*: Gamma = f* sqrt(4 pi^2 S / H) (physics.md §1.2)") {
       CHECK(p.S == S);
       CHECK(p.fstar == doctest::Approx(fstar).epsilon(1e-13));
       CHECK(p.amplitude * p.omega * p.omega == doctest::Approx(p.Gamma).epsilon(1e-13));
-      // bit-identical to the conversion the command line did before it moved here
-      const Shaking old = Shaking::from_S_Gamma(S, fstar * std::sqrt(4.0 * M_PI * M_PI * S / 4.30), 4.30);
-      CHECK(p.Gamma == old.Gamma);
-      CHECK(p.amplitude == old.amplitude);
-      CHECK(p.omega == old.omega);
-      CHECK(p.frequency == old.frequency);
-      CHECK(p.fstar == old.fstar);
     }
   CHECK_THROWS_AS(Shaking::from_S_fstar(0.0, 0.5, 4.30), shaken::InvalidParameter);
   CHECK_THROWS_AS(Shaking::from_S_fstar(8.0, -0.5, 4.30), shaken::InvalidParameter);

@@ -292,6 +292,37 @@ TEST_CASE_TEMPLATE("scheme::MusclWith<Flux, Limiter> equals the run-time choice 
                                                                           Limiter::minmod);
 }
 
+TEST_CASE("scheme::MusclWith refuses run-time controls that name another pair") {
+  using W = scheme::MusclWith<flux::Rusanov, limiter::VanLeer>;
+  auto p = small_box<1>();
+  CHECK_NOTHROW((Solver<1, model::Spheres, W, step::SspRk2>(p)));  // defaults: not a choice
+  p.muscl.flux = RiemannFlux::rusanov;
+  p.muscl.limiter = Limiter::van_leer;
+  CHECK_NOTHROW((Solver<1, model::Spheres, W, step::SspRk2>(p)));  // the same pair
+  auto q = small_box<1>();
+  q.muscl.limiter = Limiter::minmod;
+  try {
+    Solver<1, model::Spheres, W, step::SspRk2> s(q);
+    FAIL("a limiter other than the named one was accepted");
+  } catch (const shaken::InvalidParameter& e) {
+    CHECK(e.name() == "muscl.limiter");
+  }
+  auto r = small_box<1>();
+  r.muscl.flux = RiemannFlux::rusanov;
+  using H = scheme::MusclWith<flux::Hll, limiter::MonotonizedCentral>;
+  try {
+    Solver<1, model::Spheres, H, step::SspRk2> s(r);
+    FAIL("a flux other than the named one was accepted");
+  } catch (const shaken::InvalidParameter& e) {
+    CHECK(e.name() == "muscl.flux");
+  }
+  // an enum value outside the list is refused by the run-time choice too
+  auto u = small_box<1>();
+  u.muscl.flux = static_cast<RiemannFlux>(7);
+  CHECK_THROWS_AS((Solver<1, model::Spheres, scheme::Muscl, step::SspRk2>(u)),
+                  shaken::InvalidParameter);
+}
+
 TEST_CASE("a limiter of the user's own composes into scheme M: first order, mass conserved") {
   auto p = small_box<1>();
   Solver<1, model::Spheres, scheme::MusclWith<flux::Rusanov, FirstOrder>, step::SspRk1> s(p);

@@ -8,7 +8,7 @@
 //
 // scheme::Muscl maps MusclControls::flux and ::limiter once, when the solver is built, to
 // the face-flux instantiation of that pair (all six are compiled in); MusclWith compiles
-// only its own pair and ignores those two controls. `Simd = false` selects the scalar
+// only its own pair and refuses those two controls if they name another. `Simd = false` selects the scalar
 // path (the same kernels on double).
 
 #include <type_traits>
@@ -44,7 +44,7 @@ struct MusclScheme {
 template <flux::RiemannSolver Flux, limiter::SlopeLimiter Lim, bool Simd = true>
 struct MusclWith : muscl_detail::MusclScheme<muscl::Fixed<Flux, Lim>, Simd> {};
 
-/// Scheme M with the Riemann flux and limiter of Params::muscl (the command line's choice).
+/// Scheme M with the Riemann flux and limiter of Params::muscl (chosen at run time).
 template <bool Simd = true>
 struct MusclT : muscl_detail::MusclScheme<muscl::FromParams, Simd> {};
 using Muscl = MusclT<true>;

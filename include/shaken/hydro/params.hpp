@@ -118,7 +118,7 @@ struct MusclControls {
   Limiter limiter = Limiter::monotonized_central;
   RiemannFlux flux = RiemannFlux::hll;
   double cfl = 0.4;          ///< advective (sound-speed) Courant number
-  double c_diffusive = 0.2;  ///< Δt_D = c Δ²/max((κ/c_v)/n, (4μ/3+λ)/n)
+  double c_diffusive = 0.2;  ///< Δt_D = c Δ²/(D max((κ/c_v)/n, (2μ+λ)/n)), physics.md §4.8
   double c_cooling = 0.3;    ///< Δt_γ = c / max((γ/(c_v n))/T)
   double dt_max = 2e-3;
   bool smoothing = false;    ///< optional low-density smoothing of u and T (as in R)

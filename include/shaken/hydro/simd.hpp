@@ -1,6 +1,6 @@
 #pragma once
 // Number-type helpers so that one kernel source runs on `double` (scalar path, walls,
-// tails, tests) and on `xsimd::batch<double, Arch>` (the hot loops). See style.md §2, §4.
+// tails, tests) and on `xsimd::batch<double, Arch>` (the hot loops). (Kernels written once over the number type.)
 
 #include <cmath>
 #include <cstddef>

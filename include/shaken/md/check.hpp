@@ -12,8 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <cstdio>
+#include <limits>
+#include <numeric>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -36,41 +37,30 @@ struct ConfigurationReport {
   }
 };
 
-/// Checks particles (lazy states) advanced to time t. periodic_vertical: bulk box.
-/// Pairs are found through a grid of cells at least σ wide (sorted cell keys, the 3^d
-/// neighbouring cells of each particle), so the check is O(N log N) also for wide layers;
-/// distances use minimum images on the periodic axes. Independent of md::CellList.
+/// The cell grid of check_configuration: on a periodic axis ⌊L⌋ cells of width L/⌊L⌋ >= 1
+/// over [0, L) (wrapped); on the walled vertical axis cells of width 1 over [-1, height + 1]
+/// (positions clamped there: anything beyond is reported by the wall checks).
 template <int Dim>
-ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy, double t,
-                                        const Layer<Dim>& layer, const Plate& plate, double g,
-                                        bool periodic_vertical) {
-  const std::size_t n = lazy.size();
-  std::vector<Vec<Dim>> r(n);
-  for (std::size_t q = 0; q < n; ++q) r[q] = advanced(lazy[q], t, g).r;
-  ConfigurationReport rep;
-  rep.max_overlap = -1e300;
-  rep.max_below_plate = -1e300;
-  rep.max_above_ceiling = -1e300;
-  std::array<double, Dim> len{};
+struct CheckGrid {
+  std::array<double, Dim> len{}, width{}, lo{};
   std::array<bool, Dim> per{};
-  for (int a = 0; a < Dim - 1; ++a) {
-    len[a] = layer.box[a];
-    per[a] = true;
-  }
-  len[Dim - 1] = layer.height;
-  per[Dim - 1] = periodic_vertical;
-  // cells: on a periodic axis ⌊L⌋ cells of width L/⌊L⌋ >= 1 over [0, L) (wrapped); on the
-  // walled vertical axis cells of width 1 over [-1, height + 1] (positions clamped there:
-  // anything beyond is reported by the wall checks below)
   std::array<std::int64_t, Dim> cells{};
-  std::array<double, Dim> width{}, lo{};
-  for (int a = 0; a < Dim; ++a) {
-    const double span = per[a] ? len[a] : len[a] + 2.0;
-    cells[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(std::min(span, 1e6))));
-    width[a] = span / static_cast<double>(cells[a]);
-    lo[a] = per[a] ? 0.0 : -1.0;
+
+  CheckGrid(const Layer<Dim>& layer, bool periodic_vertical) {
+    for (int a = 0; a < Dim - 1; ++a) {
+      len[a] = layer.box[a];
+      per[a] = true;
+    }
+    len[Dim - 1] = layer.height;
+    per[Dim - 1] = periodic_vertical;
+    for (int a = 0; a < Dim; ++a) {
+      const double span = per[a] ? len[a] : len[a] + 2.0;
+      cells[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(std::min(span, 1e6))));
+      width[a] = span / static_cast<double>(cells[a]);
+      lo[a] = per[a] ? 0.0 : -1.0;
+    }
   }
-  auto cell_of = [&](const Vec<Dim>& x) {
+  std::array<std::int64_t, Dim> cell_of(const Vec<Dim>& x) const {
     std::array<std::int64_t, Dim> c{};
     for (int a = 0; a < Dim; ++a) {
       double u = x[a] - lo[a];
@@ -79,30 +69,24 @@ ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy
       c[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(u / width[a]), 0, cells[a] - 1);
     }
     return c;
-  };
-  auto key_of = [&](const std::array<std::int64_t, Dim>& c) {
+  }
+  std::int64_t key_of(const std::array<std::int64_t, Dim>& c) const {
     std::int64_t k = 0;
     for (int a = 0; a < Dim; ++a) k = k * cells[a] + c[a];
     return k;
-  };
-  std::vector<std::pair<std::int64_t, std::size_t>> sorted(n);
-  std::vector<std::array<std::int64_t, Dim>> cell(n);
-  for (std::size_t q = 0; q < n; ++q) {
-    cell[q] = cell_of(r[q]);
-    sorted[q] = {key_of(cell[q]), q};
   }
-  std::sort(sorted.begin(), sorted.end());
-  auto dist2 = [&](std::size_t i, std::size_t j) {
+  /// Squared distance, minimum image on the periodic axes.
+  double dist2(const Vec<Dim>& x, const Vec<Dim>& y) const {
     double s = 0.0;
     for (int a = 0; a < Dim; ++a) {
-      double d = r[i][a] - r[j][a];
+      double d = x[a] - y[a];
       if (per[a]) d -= len[a] * std::nearbyint(d / len[a]);
       s += d * d;
     }
     return s;
-  };
-  // the distinct neighbouring cell coordinates per axis (fewer than 3 on a short axis)
-  auto around = [&](int a, std::int64_t c) {
+  }
+  /// The distinct neighbouring cell coordinates of c on axis a (fewer than 3 on a short axis).
+  std::vector<std::int64_t> around(int a, std::int64_t c) const {
     std::vector<std::int64_t> v;
     for (std::int64_t o = -1; o <= 1; ++o) {
       std::int64_t x = c + o;
@@ -111,27 +95,62 @@ ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy
       if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
     }
     return v;
-  };
+  }
+};
+
+/// Largest overlap 1 − |r_i − r_j| over all pairs (−1e300 if none is closer than a cell).
+template <int Dim>
+double max_pair_overlap(const std::vector<Vec<Dim>>& r, const CheckGrid<Dim>& grid) {
+  const std::size_t n = r.size();
+  std::vector<std::pair<std::int64_t, std::size_t>> sorted(n);
+  std::vector<std::array<std::int64_t, Dim>> cell(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    cell[q] = grid.cell_of(r[q]);
+    sorted[q] = {grid.key_of(cell[q]), q};
+  }
+  std::sort(sorted.begin(), sorted.end());
+  double worst = -1e300;
   for (std::size_t i = 0; i < n; ++i) {
     std::array<std::vector<std::int64_t>, Dim> ax;
-    for (int a = 0; a < Dim; ++a) ax[a] = around(a, cell[i][a]);
+    for (int a = 0; a < Dim; ++a) ax[a] = grid.around(a, cell[i][a]);
     std::array<std::size_t, Dim> pick{};
     while (true) {
       std::array<std::int64_t, Dim> c{};
       for (int a = 0; a < Dim; ++a) c[a] = ax[a][pick[a]];
-      const std::int64_t k = key_of(c);
+      const std::int64_t k = grid.key_of(c);
       auto it = std::lower_bound(sorted.begin(), sorted.end(), std::pair<std::int64_t, std::size_t>{k, 0});
       for (; it != sorted.end() && it->first == k; ++it)
-        if (it->second > i) rep.max_overlap = std::max(rep.max_overlap, 1.0 - std::sqrt(dist2(i, it->second)));
+        if (it->second > i) worst = std::max(worst, 1.0 - std::sqrt(grid.dist2(r[i], r[it->second])));
       int a = 0;
       while (a < Dim && ++pick[a] == ax[a].size()) pick[a++] = 0;
       if (a == Dim) break;
     }
-    if (!periodic_vertical) {
-      rep.max_below_plate = std::max(rep.max_below_plate, plate.position(t) + 0.5 - r[i][Dim - 1]);
-      rep.max_above_ceiling = std::max(rep.max_above_ceiling, r[i][Dim - 1] + 0.5 - layer.height);
-    }
   }
+  return worst;
+}
+
+/// Checks particles (lazy states) advanced to time t. periodic_vertical: bulk box.
+/// Pairs are found through a grid of cells at least σ wide (sorted cell keys, the 3^d
+/// neighbouring cells of each particle), so the check is O(N log N) also for wide layers;
+/// distances use minimum images on the periodic axes. Independent of md::CellList.
+template <int Dim>
+ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy, double t,
+                                        const Layer<Dim>& layer, const Plate& plate, double g,
+                                        bool periodic_vertical,
+                                        double ceiling = std::numeric_limits<double>::infinity()) {
+  const double top = std::min(layer.height, ceiling);  // a lid below layer.height bounds it
+  const std::size_t n = lazy.size();
+  std::vector<Vec<Dim>> r(n);
+  for (std::size_t q = 0; q < n; ++q) r[q] = advanced(lazy[q], t, g).r;
+  ConfigurationReport rep;
+  rep.max_overlap = max_pair_overlap<Dim>(r, CheckGrid<Dim>(layer, periodic_vertical));
+  rep.max_below_plate = -1e300;
+  rep.max_above_ceiling = -1e300;
+  if (!periodic_vertical)
+    for (std::size_t i = 0; i < n; ++i) {
+      rep.max_below_plate = std::max(rep.max_below_plate, plate.position(t) + 0.5 - r[i][Dim - 1]);
+      rep.max_above_ceiling = std::max(rep.max_above_ceiling, r[i][Dim - 1] + 0.5 - top);
+    }
   return rep;
 }
 
@@ -139,7 +158,8 @@ ConfigurationReport check_configuration(std::span<const ParticleState<Dim>> lazy
 template <class Sim>
 ConfigurationReport check_configuration(const Sim& sim) {
   return check_configuration<Sim::dim>(sim.particles(), sim.time(), sim.params().layer,
-                                       sim.plate(), sim.gravity(), Sim::periodic_vertical);
+                                       sim.plate(), sim.gravity(), Sim::periodic_vertical,
+                                       sim.walls().top());
 }
 
 // ------------------------------------------------------------ event-time regression
@@ -224,7 +244,8 @@ inline constexpr double max_state_time = 1e9;
 template <int Dim>
 void validate_start_state(std::span<const ParticleState<Dim>> ps, double t,
                           const Layer<Dim>& layer, const Plate& plate, double g,
-                          bool periodic_vertical, double tol = 1e-9) {
+                          bool periodic_vertical, double tol = 1e-9,
+                          double ceiling = std::numeric_limits<double>::infinity()) {
   require_range("state.time", t, -max_state_time, max_state_time, Bounds::closed);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const auto& q = ps[i];
@@ -242,7 +263,7 @@ void validate_start_state(std::span<const ParticleState<Dim>> ps, double t,
       require_range(at + ".r (advanced to the state's time)", now[a], -L, 2.0 * L, Bounds::closed);
     }
   }
-  const auto rep = check_configuration<Dim>(ps, t, layer, plate, g, periodic_vertical);
+  const auto rep = check_configuration<Dim>(ps, t, layer, plate, g, periodic_vertical, ceiling);
   if (!(rep.max_overlap <= tol))
     throw InvalidParameter("state.particles", "an overlap of " + InvalidParameter::format(rep.max_overlap),
                            "no overlapping pair");

@@ -42,11 +42,11 @@ inline T pair_time_kernel(const T (&dr)[Dim], const T (&dv)[Dim], const T& sigma
   return arch::finite_if((b < zero) & (disc >= zero), tau);
 }
 
-/// The scan's pair times of one particle (position offset and velocity pv, at time `now`)
-/// with n neighbours stored as structure of arrays with row stride `cap`: rows 0 … Dim−1
-/// the relative position r − r_j before j's flight, rows Dim … 2 Dim − 1 j's velocity, row
-/// 2 Dim j's flight time dt to now; under gravity g along the last axis. Writes τ (or +inf)
-/// to taus[0 … n). Batches of B::size, then a scalar tail: the same kernel.
+/// The pair time of one particle (velocity pv, at time `now`) with neighbour m of the
+/// scan's structure-of-arrays buffer (row stride `cap`: rows 0 … Dim−1 the relative
+/// position r − r_j before j's flight, rows Dim … 2 Dim − 1 j's velocity, row 2 Dim j's
+/// flight time dt to now), under gravity g along the last axis; T is double or a batch
+/// (then neighbours m … m + T::size − 1).
 template <int Dim, class T>
 inline T pair_time_after_flight(const double* buf, std::size_t cap, std::size_t m,
                                 const double (&pv)[Dim], double g) {
@@ -63,6 +63,8 @@ inline T pair_time_after_flight(const double* buf, std::size_t cap, std::size_t 
   return pair_time_kernel<Dim, T>(dr, dv, T(1.0));
 }
 
+/// The scan's pair times with its n neighbours: writes τ (or +inf) to taus[0 … n).
+/// Batches of B::size, then a scalar tail: the same kernel.
 template <int Dim, class Arch = xsimd::default_arch>
 inline void pair_times(const double* buf, std::size_t cap, std::size_t n, const double (&pv)[Dim],
                        double g, double* taus) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -64,13 +65,15 @@ struct Params {
     return per;
   }
   /// The poured lattice (initial state) above `floor`.
-  PourOptions pour_options(double floor, bool periodic_vertical) const noexcept {
+  PourOptions pour_options(double floor, bool periodic_vertical,
+                           double ceiling = std::numeric_limits<double>::infinity()) const noexcept {
     PourOptions o;
     o.spacing = lattice_spacing;
     o.temperature = temperature;
     o.seed = seed;
     o.floor = floor;
     o.periodic_vertical = periodic_vertical;
+    o.ceiling = ceiling;
     return o;
   }
 

@@ -179,7 +179,6 @@ inline PlateHit plate_time(double z, double v, double t0, const Plate& plate, do
         const double step = h / hd;
         if (std::abs(step) < 1e-6) tau = std::max(tau, tau - step);
         hit.tau = tau <= horizon ? tau : never;
-        if (hit.tau == never) return hit;
         return hit;
       }
       // At contact but separating (or co-moving): skip ahead by the bound for h = 0,

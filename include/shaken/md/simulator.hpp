@@ -70,7 +70,7 @@ class EventDriven {
     validate(p_);
     walls_.configure(p_);
     validate_restore<Dim>(s, p_.layer, walls_.plate(), p_.gravity, periodic_vertical,
-                          p_.sample_count);
+                          p_.sample_count, walls_.top());
     g_ = p_.gravity;
     law_ = p_.restitution;
     const double period = p_.cycle_length();  // (before the walls' plate replaces p_.plate)
@@ -94,7 +94,7 @@ class EventDriven {
     Walls w;
     w.configure(p);
     state_type s;
-    s.particles = pour<Dim>(p.layer, p.pour_options(w.floor(), periodic_vertical));
+    s.particles = pour<Dim>(p.layer, p.pour_options(w.floor(), periodic_vertical, w.top()));
     return s;
   }
   // ------------------------------------------------------------------- running
@@ -180,11 +180,6 @@ class EventDriven {
   /// The neighbour search (e.g. neighbours::Shell's neighbour_list(i), skin_centre(i) and
   /// skin_counts()).
   const search_type& neighbours() const noexcept { return nb_; }
-  // the spellings of before the policies (neighbours::Shell only; instantiated on use)
-  static constexpr bool shell = std::is_same_v<Neighbours, neighbours::Shell>;
-  auto neighbour_list(int i) const noexcept { return nb_.neighbour_list(i); }
-  decltype(auto) skin_centre(int i) const noexcept { return nb_.skin_centre(i); }
-  decltype(auto) skin_counts() const noexcept { return nb_.skin_counts(); }
   const Queue& queue() const noexcept { return queue_; }
   std::size_t size() const noexcept { return ps_.size(); }
   /// Lazily updated particle states (each at its own local time).

@@ -106,11 +106,12 @@ struct State {
 /// one), and a finite initial energy.
 template <int Dim>
 void validate_restore(const State<Dim>& s, const Layer<Dim>& layer, const Plate& plate, double g,
-                      bool periodic_vertical, std::int64_t sample_count) {
+                      bool periodic_vertical, std::int64_t sample_count,
+                      double ceiling = std::numeric_limits<double>::infinity()) {
   if (static_cast<std::int64_t>(s.particles.size()) != layer.N)
     throw InvalidParameter("state.particles", std::to_string(s.particles.size()),
                            "exactly layer.N = " + std::to_string(layer.N) + " particles");
-  validate_start_state<Dim>(s.particles, s.time, layer, plate, g, periodic_vertical);
+  validate_start_state<Dim>(s.particles, s.time, layer, plate, g, periodic_vertical, 1e-9, ceiling);
   constexpr auto imax = std::numeric_limits<std::int32_t>::max();
   if (s.next_sample < 0 || s.next_sample > imax || (sample_count >= 0 && s.next_sample > sample_count))
     throw InvalidParameter("state.next_sample", std::to_string(s.next_sample),

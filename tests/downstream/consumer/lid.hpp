@@ -53,6 +53,7 @@ class Lid {
 
   const shaken::Plate& plate() const noexcept { return plate_; }
   double floor() const noexcept { return 2.0 * plate_.amplitude; }
+  double top() const noexcept { return height; }
   double top_contact() const noexcept { return height - radius; }
   double top_time(double z, double v, double g) const {
     return shaken::md::ceiling_time(z, v, g, height, radius);

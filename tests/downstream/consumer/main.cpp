@@ -118,6 +118,30 @@ void shaken_layer_under_lid() {
   check(highest_top(sim) <= L::height + 1e-9, "highest particle top - lid", highest_top(sim) - L::height, 1e-9);
 }
 
+/// A layer whose poured lattice does not fit under the lid is refused (the walls policy's
+/// top(), not layer.height, bounds it), naming the count.
+void layer_too_deep_for_the_lid() {
+  using L = Lid<6.0, FixedLaw{1.0}>;
+  using Sim = md::EventDriven<3, md::restitution::Elastic, md::queue::Calendar, L>;
+  auto p = layer_params<Sim>(0.0, 0.0);
+  p.layer = shaken::Layer<3>::from_poured_depth({8.0, 8.0}, 10.0, 6.0);  // fits below 10, not 6
+  bool refused = false;
+  try {
+    Sim sim(p);
+  } catch (const shaken::InvalidParameter& e) {
+    refused = e.name() == "N";
+  }
+  // the same layer under the library's ceiling at layer.height = 10 is poured
+  bool fits_below_ceiling = true;
+  try {
+    md::EventDriven<3, md::restitution::Elastic, md::queue::Calendar> under_ceiling(p);
+  } catch (const shaken::InvalidParameter&) {
+    fits_below_ceiling = false;
+  }
+  check(refused && fits_below_ceiling, "a lattice above the lid refused, below the ceiling not",
+        refused && fits_below_ceiling ? 1.0 : 0.0, 1.0);
+}
+
 }  // namespace
 
 int main() {
@@ -126,6 +150,7 @@ int main() {
   elastic_lid();
   dissipative_lid();
   shaken_layer_under_lid();
+  layer_too_deep_for_the_lid();
   if (layer.N != 2311) ++failures;
   if (failures > 0) {
     std::printf("consumer: FAILED (%d checks)\n", failures);

@@ -11,7 +11,7 @@ namespace shaken::hydro::kernels {
 /// Calls f(i, T{}) for i from begin to end: with Simd, T = xsimd::batch<double, Arch> at
 /// i, i + B::size, ... while a whole batch fits before end, then T = double for each
 /// remaining index (the tail); without Simd, T = double throughout. f runs the same
-/// kernel source on either number type (style.md §2); I is the index type.
+/// kernel source on either number type; I is the index type.
 template <bool Simd, class Arch = xsimd::default_arch, class I, class F>
 inline void for_batches(I begin, I end, F&& f) {
   I i = begin;

@@ -214,6 +214,8 @@ class MusclEngine {
       flux::with_policies(prm_.muscl.flux, prm_.muscl.limiter, [&]<class F, class L>() {
         static_for<D>([&](auto a) { line_fluxes_[a] = &MusclEngine::line_fluxes<a, F, L>; });
       });
+    else
+      [&]<class F, class L>(Fixed<F, L>) { flux::require_named_pair<F, L>(prm_.muscl); }(Policies{});
   }
   void apply_floors() {
     const auto& mc = prm_.muscl;

@@ -50,7 +50,7 @@ void SHAKEN_REF::smooth_low_density() {
         filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
         std::uint32_t neg = 0;
         for (int k = 0; k < nz; ++k) {
-          const double y = x[b + k] + s[b + k] * (bar[k] - x[b + k]);
+          const double y = kernels::smoothing_blend(x[b + k], s[b + k], bar[k]);
           o[b + k] = y;
           neg += y < 0.0 ? 1u : 0u;
         }

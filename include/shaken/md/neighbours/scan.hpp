@@ -188,7 +188,7 @@ class PairScan {
     std::size_t nf = 0;
     for (std::size_t m = 0; m < n; ++m) {
       fin[nf] = static_cast<std::int32_t>(m);
-      nf += (taus[m] < never) & (js[m] != i) ? 1 : 0;  // i itself: never a candidate
+      nf += ((taus[m] < never) & (js[m] != i)) ? 1 : 0;  // i itself: never a candidate
     }
     if (nf == 0) return;
     Candidate* c = &cand_[static_cast<std::size_t>(i) * kCand];

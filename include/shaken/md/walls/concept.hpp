@@ -8,6 +8,8 @@
 //   void configure(const Params<Dim, R>&)         takes what it needs (plate, height)
 //   Plate plate() const          the lower wall's motion (Plate{} if none): checks, samples
 //   double floor() const         lowest height of the poured lattice's bottom (md/pour.hpp)
+//   double top() const           the upper wall's height (+inf: none): pour fills and the
+//                                configuration checks bound the layer below it
 //   double top_contact() const   the centre height at which the upper wall is touched (+inf:
 //                                none); the cell search evaluates top_time only from there up
 //   double top_time(z, v, g) const           time to the upper wall's contact (+inf: never)
@@ -37,6 +39,7 @@ concept WallsPolicy = std::default_initializable<W> &&
       w.configure(p);
       { cw.plate() } -> std::convertible_to<Plate>;
       { cw.floor() } -> std::convertible_to<double>;
+      { cw.top() } -> std::convertible_to<double>;
       { cw.top_contact() } -> std::convertible_to<double>;
       { cw.top_time(x, x, x) } -> std::convertible_to<double>;
       { cw.bottom_time(x, x, x, x, x) } -> std::convertible_to<double>;

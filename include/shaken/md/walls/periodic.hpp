@@ -26,6 +26,7 @@ class Periodic {
 
   Plate plate() const noexcept { return Plate{}; }
   double floor() const noexcept { return 0.0; }
+  double top() const noexcept { return never; }
   double top_contact() const noexcept { return never; }
   double top_time(double, double, double) const noexcept { return never; }
   double bottom_time(double, double, double, double, double) const noexcept { return never; }

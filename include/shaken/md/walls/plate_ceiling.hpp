@@ -32,6 +32,7 @@ class PlateCeiling {
 
   const Plate& plate() const noexcept { return plate_; }
   double floor() const noexcept { return 2.0 * plate_.amplitude; }
+  double top() const noexcept { return height_; }
   double top_contact() const noexcept { return height_ - radius; }
   double top_time(double z, double v, double g) const {
     return ceiling_time(z, v, g, height_, radius);
