@@ -16,8 +16,11 @@ function(shaken_stop_case name code limit delay signals regex)
 endfunction()
 # A SIGTERM in the middle of a long cycle (tens of seconds) is honoured within 5 s (2 s of
 # grace for the cycle to end, then the engine's loop stops between two events or steps).
+# The MD box is 200 x 200: at 100 x 100 the whole run (set-up and both cycles) took 6.7 s
+# on an idle Zen 5 core, so its first cycle ended within the signal's 4 s + 2 s of grace
+# and the run stopped at a checkpoint instead (2026-12-23).
 shaken_stop_case(sigterm_md_long_cycle 130 5 4 1 "interrupted in the middle of a cycle"
-                 md --S 50 --Gamma 2.84 --Lx 100 --Ly 100 --transient 1 --cycles 1)
+                 md --S 50 --Gamma 2.84 --Lx 200 --Ly 200 --transient 1 --cycles 1)
 shaken_stop_case(sigterm_hydro_long_cycle 130 5 4 1 "interrupted in the middle of a cycle"
                  hydro --S 8 --Gamma 5.68 --grid-dim 3 --dz 0.25 --transient 1 --cycles 1)
 # A second signal ends the run at once.
