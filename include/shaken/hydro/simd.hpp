@@ -6,18 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-// GCC 12 reports -Wuninitialized inside its own AVX-512 intrinsics (the deliberate
-// `__m512i __Y = __Y;` of _mm512_undefined_epi32) when xsimd's log/exp are inlined; the
-// warning is a known false positive, silenced for the xsimd headers only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <xsimd/xsimd.hpp>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "shaken/core/xsimd.hpp"
 
 namespace shaken::hydro {
 
