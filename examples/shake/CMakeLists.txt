@@ -12,10 +12,11 @@ execute_process(COMMAND ${_revision_cmd})  # so that the file exists at generati
 add_custom_target(shake_revision COMMAND ${_revision_cmd} BYPRODUCTS ${_revision_cpp}
                   COMMENT "git revision for the run manifests")
 
-# One translation unit per engine and dimension (shake_md<d>.cpp, shake_hydro<d>.cpp),
-# generated from one template each: they differ only by the dimension.
+# One translation unit per engine and dimension (shake_md<d>.cpp, shake_hydro<d>.cpp, and
+# shake_hydro_imex<d>.cpp for scheme M's IMEX stepper), generated from one template each:
+# they differ only by the dimension.
 set(_dim_sources)
-foreach(_engine md hydro)
+foreach(_engine md hydro hydro_imex)
   foreach(SHAKE_DIM 1 2 3)
     set(_out ${CMAKE_CURRENT_BINARY_DIR}/shake_${_engine}${SHAKE_DIM}.cpp)
     configure_file(shake_${_engine}_dim.cpp.in ${_out} @ONLY)
@@ -35,7 +36,9 @@ target_compile_definitions(shake PRIVATE SHAKEN_SOURCE_DIR="${PROJECT_SOURCE_DIR
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/shake_hydro2.cpp
-                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro3.cpp PROPERTIES
+                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro3.cpp
+                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro_imex2.cpp
+                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro_imex3.cpp PROPERTIES
                               COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
   target_link_libraries(shake PRIVATE ${OpenMP_CXX_LIBRARIES})
 endif()

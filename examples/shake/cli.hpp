@@ -184,6 +184,11 @@ struct CommandLine {
     rp_cmd->add_option("--seed", rp.seed, "random seed of the MD runs")
         ->capture_default_str()
         ->transform(strict_integer<std::uint64_t>("seed", 0, std::numeric_limits<std::uint64_t>::max()));
+    rp_cmd->add_option("--scheme", rp.scheme, "continuum scheme: R (reference) or M (finite volume)")
+        ->capture_default_str();
+    rp_cmd->add_option("--stepper", rp.stepper,
+                       "continuum time stepper: explicit | imex (scheme M only)")
+        ->capture_default_str();
     rp_cmd->add_flag("--no-md", no_md, "skip the MD runs");
     rp_cmd->add_flag("--no-hydro", no_hydro, "skip the continuum runs of Figs. 1-2");
     rp_cmd->add_flag("--no-sweeps", no_sweeps, "skip the continuum sweeps of Figs. 3-4");
@@ -235,8 +240,9 @@ struct CommandLine {
                                        "only with --grid-dim 2 or 3 (a column has no dx)");
     } else if (*rp_cmd) {
       refuse_together(rp_cmd, "quick", "full", "one protocol");
-      for (const char* name : {"jobs", "seed", "no-md", "no-hydro", "no-sweeps"})
+      for (const char* name : {"jobs", "seed", "scheme", "stepper", "no-md", "no-hydro", "no-sweeps"})
         refuse_together(rp_cmd, name, "analyse-only", "--analyse-only runs nothing");
+      check_scheme_and_stepper(rp.scheme, rp.stepper);
       if (full) rp.quick = false;
       rp.md = !no_md;
       rp.hydro = !no_hydro;

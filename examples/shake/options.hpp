@@ -60,6 +60,9 @@ struct MdOptions : PointOptions {
 struct HydroOptions : PointOptions {
   int grid_dim = 1;              ///< 1 (column mode, physics.md §4.7), 2 or 3
   std::string scheme = "R";      ///< R (reference) or M (finite volume)
+  /// scheme M's time stepper: explicit (SSP-RK2) or imex (ARS(2,2,2), the vertical viscous
+  /// and heat fluxes implicit; physics.md §4.10); scheme R has its own (explicit) one
+  std::string stepper = "explicit";
   double Lx = 22.0, Ly = 22.0;
   double Lz = 320.0;             ///< plate-frame height of the ceiling
   /// the library's Δz = 0.125 (hydro::default_dz says why); `--dz 0.25` repeats the paper's grid
@@ -151,6 +154,10 @@ inline const auto& hydro_table() {
   static const auto table = std::make_tuple(
       option("grid-dim", "grid_dim", SHAKE_MEMBER(grid_dim), "grid dimension 1 (column), 2 or 3", in_manifest, 1, 3),
       option("scheme", nullptr, SHAKE_MEMBER(scheme), "R (reference) or M (finite volume)", in_manifest),
+      // absent in run.json files written before IMEX existed: those runs were explicit
+      option("stepper", nullptr, SHAKE_MEMBER(stepper),
+             "time stepper: explicit | imex (scheme M only: the vertical viscous and heat fluxes implicit)",
+             in_manifest, 0, 0, nlohmann::json("explicit")),
       option("Lx", nullptr, SHAKE_MEMBER(Lx), "box size along x"),
       option("Ly", nullptr, SHAKE_MEMBER(Ly), "box size along y"),
       option("Lz", nullptr, SHAKE_MEMBER(Lz), "plate-frame ceiling height", in_manifest),
@@ -232,6 +239,16 @@ inline void check_queue(const MdOptions& o) {
     throw shaken::InvalidParameter("queue", o.queue,
                                    "only calendar with --restitution " + o.restitution +
                                        " (only the velocity-dependent law runs on another queue)");
+}
+
+/// --scheme R | M and --stepper explicit | imex, the IMEX stepper with scheme M only.
+inline void check_scheme_and_stepper(const std::string& scheme, const std::string& stepper) {
+  if (scheme != "R" && scheme != "M") throw shaken::InvalidParameter("scheme", scheme, "R or M");
+  if (stepper != "explicit" && stepper != "imex")
+    throw shaken::InvalidParameter("stepper", stepper, "explicit or imex");
+  if (stepper == "imex" && scheme != "M")
+    throw shaken::InvalidParameter("stepper", stepper,
+                                   "explicit with --scheme R (imex is a stepper of scheme M)");
 }
 
 /// The quick protocol: 20 sampled cycles after a transient of 30 cycles, lengthened to

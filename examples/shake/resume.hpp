@@ -227,7 +227,7 @@ inline HydroOptions resolve_hydro_options(const HydroOptions& given) {
   o.threads = given.threads;  // not recorded in run.json: a resumed run may use other threads
   shaken::require_range("threads", o.threads, 1, 256, shaken::Bounds::closed);
   shaken::require_range("grid-dim", o.grid_dim, 1, 3, shaken::Bounds::closed);
-  if (o.scheme != "R" && o.scheme != "M") throw shaken::InvalidParameter("scheme", o.scheme, "R or M");
+  check_scheme_and_stepper(o.scheme, o.stepper);
   if (o.pressure_factor != "two" && o.pressure_factor != "one_plus_e")
     throw shaken::InvalidParameter("pressure-factor", o.pressure_factor, "two or one_plus_e");
   if (o.transport != "reference" && o.transport != "enskog_full")

@@ -40,6 +40,7 @@ struct ReproduceOptions {
   bool quick = true;
   int jobs = 2;
   std::uint64_t seed = 1;
+  std::string scheme = "R", stepper = "explicit";  ///< of the continuum runs (HydroOptions)
   bool md = true, hydro = true, sweeps = true, figures = true;
   bool analyse_only = false;  ///< no runs: tables, claims and figures from existing folders
 };

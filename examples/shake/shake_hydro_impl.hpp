@@ -32,6 +32,13 @@
 
 namespace shake {
 
+/// The command line has no flux or limiter option: scheme M runs the defaults of
+/// hydro::MusclControls, HLL with the monotonized-central limiter, named at compile time so
+/// that only that pair is compiled (scheme::Muscl would compile all six; the two give the
+/// same bits, tests/hydro/test_policies.cpp).
+using MusclCli = shaken::hydro::scheme::MusclWith<shaken::hydro::flux::Hll,
+                                                  shaken::hydro::limiter::MonotonizedCentral>;
+
 /// Column mass M = N/(Lx Ly) of the MD layer with the same box and poured depth, so that
 /// both methods simulate the same amount of material (4.7748 for the reference layer).
 inline double column_mass_of(const HydroOptions& o) {
@@ -97,8 +104,8 @@ class HydroRun {
         // The payload layout is part of the kind: "/2" added the per-sample horizontal
         // r.m.s. series, "/3" the dominant lateral mode per sample, "/4" the step count at
         // the start of sampling and the diagnostic counters (so that a resumed run's
-        // manifest equals an uninterrupted run's).
-        sink_{dir_, "hydro/" + std::to_string(GD) + "/" + o.scheme + "/4", nlohmann::json(o).dump()},
+        // manifest equals an uninterrupted run's), "/5" the steps counted by their limit.
+        sink_{dir_, "hydro/" + std::to_string(GD) + "/" + o.scheme + "/5", nlohmann::json(o).dump()},
         solver_(p_), plate_grid_{solver_.grid().z0, solver_.grid().dz(), static_cast<std::size_t>(solver_.grid().nz())},
         lab_grid_{0.0, o.lab_dz,
                   static_cast<std::size_t>(std::floor((o.Lz + 2.0 * s_.amplitude) / o.lab_dz + 1e-9)) + 1},
@@ -262,8 +269,24 @@ class HydroRun {
                    {"max_abs_mass_correction", dg.max_abs_mass_correction},
                    {"negative_T_steps", dg.negative_T.count},
                    {"density_floor_hits", dg.density_floor.count}};
+    m["step_limits"] = step_limits_of(dg.step_limits);
     if constexpr (GD > 1) m["horizontal_rms_nu"] = write_horizontal_rms();
     return m;
+  }
+  /// Every step of the run by the bound that set its Δt: counts and shares.
+  static nlohmann::json step_limits_of(const shaken::hydro::StepLimitCounts& c) {
+    nlohmann::json counts, shares;
+    const double total = static_cast<double>(std::max<std::uint64_t>(c.total(), 1));
+    for (int l = 0; l < shaken::hydro::step_limit_count; ++l) {
+      counts[shaken::hydro::step_limit_names[l]] = c.steps[l];
+      shares[shaken::hydro::step_limit_names[l]] = static_cast<double>(c.steps[l]) / total;
+    }
+    return {{"definition",
+             "every step of the run by the bound that set its dt (docs/hydro.md, \"What limits the step\"): "
+             "advective, diffusive or cooling limit, the cap dt_max, scheme R's growth limit or dt_min "
+             "(floor), or landing on a sample or cycle time"},
+            {"counts", counts},
+            {"shares", shares}};
   }
   nlohmann::json write_horizontal_rms() const {
     shaken::io::Table t;

@@ -174,6 +174,8 @@ std::vector<Task> reproduce_tasks(const ReproduceOptions& o, const fs::path& roo
         h.S = S;
         h.Gamma = G;
         h.quick = o.quick;
+        h.scheme = o.scheme;
+        h.stepper = o.stepper;
         h.out = sweep_dir(root, S, G).string();
         // a rerun replaces the point's folder: one run's files only (docs/robustness.md)
         tasks.push_back({"hydro " + case_name(S, G), hydro_cost(h.shaking(), protocol_of(h)),

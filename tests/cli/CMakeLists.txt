@@ -43,6 +43,12 @@ shaken_cli_case(2 "invalid parameter pressure-factor = three" hydro --S 8 --Gamm
 shaken_cli_case(2 "invalid parameter threads = 0: allowed \\[1, 256\\]" hydro --S 8 --Gamma 5 --threads 0 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter horizontal-dissipation = 0.5: allowed \\[0, 0.25\\]" hydro --S 8 --Gamma 5 --horizontal-dissipation 0.5 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter smoothing = maybe: allowed default, on or off" hydro --S 8 --Gamma 5 --smoothing maybe --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter stepper = rk4: allowed explicit or imex" hydro --S 8 --Gamma 5 --scheme M --stepper rk4 --out ${_tmp}/a)
+# The IMEX stepper is scheme M's: refused with scheme R (the default), in each command
+shaken_cli_case(2 "invalid parameter stepper = imex: allowed explicit with --scheme R" hydro --S 8 --Gamma 5 --stepper imex --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter stepper = imex: allowed explicit with --scheme R" sweep --S 8 --Gammas 5 6 --stepper imex --out ${_tmp}/a)
+shaken_cli_case(2 "invalid parameter stepper = imex: allowed explicit with --scheme R" reproduce --stepper imex --no-md --no-figures --out ${_tmp}/rp)
+shaken_cli_case(2 "invalid parameter scheme = Q: allowed R or M" reproduce --scheme Q --no-md --no-figures --out ${_tmp}/rp)
 # Scheme-R controls given with --scheme M are refused, not ignored
 shaken_cli_case(2 "invalid parameter dissipation-at-walls = 0: allowed only with --scheme R" hydro --S 8 --Gamma 5 --scheme M --dissipation-at-walls 0 --out ${_tmp}/a)
 shaken_cli_case(2 "invalid parameter renormalise-mass = 0: allowed only with --scheme R" sweep --S 8 --Gammas 5 6 --scheme M --renormalise-mass 0 --out ${_tmp}/a)
@@ -108,6 +114,9 @@ add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro)"
 add_test(NAME "cli/resume after SIGTERM is bit-identical (3-D hydro, horizontal r.m.s. series)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_hydro3
                  hydro --grid-dim 3 --S 8 --Gamma 2.84 --Lx 6 --Ly 6 --Lz 20 --dz 0.25 --transient 2 --cycles 3)
+add_test(NAME "cli/resume after SIGTERM is bit-identical (hydro, scheme M, IMEX stepper)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> TERM ${_tmp}/resume_imex
+                 hydro --scheme M --stepper imex --S 8 --Gamma 56.5 --dz 0.25 --transient 10 --cycles 5)
 add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:shake> INT ${_tmp}/resume_md
                  md --S 8 --Gamma 28.3 --transient 30 --cycles 20)
@@ -115,8 +124,15 @@ add_test(NAME "cli/resume after SIGINT is bit-identical (md)"
 # on the shared 2-core machine under load), so the limit leaves room for the sanitizer stage.
 set_tests_properties("cli/resume after SIGTERM is bit-identical (hydro)"
                      "cli/resume after SIGTERM is bit-identical (3-D hydro, horizontal r.m.s. series)"
+                     "cli/resume after SIGTERM is bit-identical (hydro, scheme M, IMEX stepper)"
                      "cli/resume after SIGINT is bit-identical (md)"
                      PROPERTIES LABELS cli TIMEOUT 900 PASS_REGULAR_EXPRESSION "resume: bit-identical")
+# --stepper: the manifest names it and counts the steps by their limit (stepper.sh says which)
+add_test(NAME "cli/--stepper imex runs scheme M's IMEX stepper, the manifest counts the steps by limit"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stepper.sh $<TARGET_FILE:shake> ${_tmp}/stepper
+                 --S 8 --Gamma 5.68 --dz 0.25 --Lz 40 --transient 1 --cycles 1)
+set_tests_properties("cli/--stepper imex runs scheme M's IMEX stepper, the manifest counts the steps by limit"
+                     PROPERTIES LABELS cli TIMEOUT 300 PASS_REGULAR_EXPRESSION "stepper: ok")
 add_test(NAME "cli/corrupt or mismatched checkpoints are refused"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt.sh $<TARGET_FILE:shake> ${_tmp}/corrupt)
 set_tests_properties("cli/corrupt or mismatched checkpoints are refused" PROPERTIES LABELS cli

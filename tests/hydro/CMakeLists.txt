@@ -15,10 +15,12 @@ shaken_add_tests(hydro_validation_tests LABEL validation SOURCES test_validation
 shaken_add_tests(hydro_muscl_tests LABEL hydro SOURCES test_riemann.cpp)
 shaken_add_tests(hydro_muscl_kernel_tests LABEL hydro SOURCES test_muscl_kernels.cpp)
 shaken_add_tests(hydro_m_vs_r_tests LABEL validation SOURCES test_m_vs_r.cpp)
+shaken_add_tests(hydro_imex_validation_tests LABEL validation SOURCES test_imex_vs_explicit.cpp)
 shaken_add_tests(hydro_watchdog_tests LABEL hydro SOURCES test_watchdog.cpp)
 shaken_add_tests(hydro_start_tests LABEL hydro SOURCES test_start.cpp)
 shaken_add_tests(hydro_policy_tests LABEL hydro SOURCES test_policies.cpp)
 shaken_add_tests(hydro_imex_tests LABEL hydro SOURCES test_imex.cpp test_implicit_column.cpp test_imex_scheme.cpp)
+shaken_add_tests(hydro_step_limit_tests LABEL hydro SOURCES test_step_limits.cpp)
 
 # A wrong flux, limiter or stepper policy is refused by its concept (must not compile);
 # the control case (valid policies, same file) must build.

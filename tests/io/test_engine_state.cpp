@@ -80,7 +80,8 @@ TEST_CASE_TEMPLATE("md::State through a payload: the old layout, read back bit f
   Save save;
   md_state_fields<dim>(save, st, 3);
 
-  // The layout as the command line wrote it (examples/shake before issue 25).
+  // The layout as the command line wrote it (examples/shake before issue 25), then the
+  // step-limit counts (checkpoint kind "hydro/<d>/<scheme>/5").
   std::string expect;
   raw(expect, 12.375);
   raw(expect, std::uint64_t{3 * (2 * dim + 1)});  // r[0..dim), v[0..dim), t of each particle
@@ -156,6 +157,7 @@ TEST_CASE_TEMPLATE("hydro::State and counters through a payload: the old layout,
   d.last_mass_correction = -3e-13;
   d.negative_T = {3, 0.5, 17};
   d.density_floor = {4, 0.75, 19};
+  for (int l = 0; l < shaken::hydro::step_limit_count; ++l) d.step_limits.steps[l] = 100 + l;
   d.dt_cooling = 9.0;  // not a counter: not saved
 
   Save save;
@@ -163,7 +165,8 @@ TEST_CASE_TEMPLATE("hydro::State and counters through a payload: the old layout,
   save(std::int64_t{5});  // what the caller puts between the two (the command line: its cycle)
   hydro_counter_fields(save, d);
 
-  // The layout as the command line wrote it (examples/shake before issue 25).
+  // The layout as the command line wrote it (examples/shake before issue 25), then the
+  // step-limit counts (checkpoint kind "hydro/<d>/<scheme>/5").
   std::string expect;
   for (const auto& f : st.fields) {
     raw(expect, std::uint64_t{f.size()});
@@ -176,6 +179,7 @@ TEST_CASE_TEMPLATE("hydro::State and counters through a payload: the old layout,
   for (const double v : {1e-12, -3e-13}) raw(expect, v);
   raw(expect, d.negative_T);
   raw(expect, d.density_floor);
+  for (std::uint64_t l = 0; l < shaken::hydro::step_limit_count; ++l) raw(expect, std::uint64_t{100 + l});
   CHECK(save.bytes() == expect);
 
   const std::string bytes = save.bytes();
@@ -204,6 +208,7 @@ TEST_CASE_TEMPLATE("hydro::State and counters through a payload: the old layout,
   CHECK(dback.negative_T.count == 3);
   CHECK(dback.negative_T.first_cell == 17);
   CHECK(dback.density_floor.first_time == 0.75);
+  CHECK(dback.step_limits.steps == d.step_limits.steps);
   CHECK(dback.dt_cooling == 0.0);
 
   shaken::hydro::Diagnostics to;
@@ -211,6 +216,7 @@ TEST_CASE_TEMPLATE("hydro::State and counters through a payload: the old layout,
   copy_hydro_counters(d, to);
   CHECK(to.max_abs_mass_correction == 1e-12);
   CHECK(to.density_floor.count == 4);
+  CHECK(to.step_limits[shaken::hydro::StepLimit::landing] == 106);
   CHECK(to.dt_cooling == 2.0);  // the others left as they were
 
   const std::string cut = bytes.substr(0, 20);

@@ -15,6 +15,7 @@
 
 #include "shaken/core/dim.hpp"
 #include "shaken/hydro/simd.hpp"
+#include "shaken/hydro/step_limits.hpp"
 
 namespace shaken::hydro {
 
@@ -131,6 +132,7 @@ struct Diagnostics {
   /// The three limits of the last step's Δt (scheme R: §4.3; scheme M: advective =
   /// sound-speed CFL limit); +inf when a limit does not apply.
   double dt_diffusive = 0.0, dt_advective = 0.0, dt_cooling = 0.0;
+  StepLimitCounts step_limits;  ///< every step by the bound that set its Δt (step_limits.hpp)
   MomentumBudget momentum;  ///< filled by scheme R with ReferenceControls::momentum_budget
 };
 

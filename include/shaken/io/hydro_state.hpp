@@ -12,6 +12,7 @@
 // and of hydro_counter_fields:
 //   max_abs_mass_correction, last_mass_correction   double
 //   negative_T, density_floor                       the raw bytes of hydro::Event
+//   step_limits                                     the raw bytes of hydro::StepLimitCounts
 //
 // Written over the public members only (no hydro header is included here).
 
@@ -42,6 +43,7 @@ void hydro_counter_fields(Io& io, Diagnostics& d) {
   io(d.last_mass_correction);
   io(d.negative_T);
   io(d.density_floor);
+  io(d.step_limits);
 }
 
 /// Copies those counters from `from` to `to`, leaving the other members (a resumed run

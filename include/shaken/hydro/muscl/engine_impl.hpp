@@ -72,6 +72,9 @@ typename SHAKEN_MUSCL::StepStart SHAKEN_MUSCL::begin_step(double t_stop) {
     s.dt = t_stop - st_.time;
     s.land = true;
   }
+  diag_.step_limits.record(s.land ? StepLimit::landing
+                                  : smallest_limit(diag_.dt_advective, diag_.dt_diffusive,
+                                                   diag_.dt_cooling, prm_.muscl.dt_max));
   for (int f = 0; f < nf; ++f) std::copy(U[f].begin(), U[f].end(), u0_[f].begin());
   return s;
 }

@@ -203,7 +203,9 @@ class ReferenceEngine {
     const double target = std::max(std::min({dtD, dtA, dtG}), rc.dt_min);
     const double dt = step::AdaptiveEuler::next_dt(st_.dt, target, rc.dt_growth, rc.dt_max);
     st_.dt = dt;  // the controller's value; a truncated last step does not touch it
-    if (dt >= t_stop - st_.time) return {t_stop - st_.time, true};
+    const bool land = dt >= t_stop - st_.time;
+    diag_.step_limits.record(controller_limit(dtA, dtD, dtG, rc.dt_min, rc.dt_max, dt, land));
+    if (land) return {t_stop - st_.time, true};
     return {dt, false};
   }
   /// The mean column's n u_z the flux-form smoothing gave the walls in this step.
