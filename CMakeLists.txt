@@ -20,7 +20,7 @@ target_compile_features(shaken INTERFACE cxx_std_20)
 target_include_directories(shaken INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(shaken INTERFACE Eigen3::Eigen xsimd)
+target_link_libraries(shaken INTERFACE Eigen3::Eigen xsimd Threads::Threads)
 
 # The instruction set of the project's own targets (never forced on consumers): `native`
 # for the presets a user runs, a fixed level (x86-64-v3 = AVX2, x86-64-v4 = AVX-512) where

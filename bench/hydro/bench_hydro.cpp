@@ -4,7 +4,12 @@
 // single-threaded cases and of real time (UseRealTime) for the threaded ones.
 #include <benchmark/benchmark.h>
 
+#include <csignal>
 #include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "shaken/hydro.hpp"
 
@@ -57,6 +62,31 @@ static void BM_R_3d_production(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::Reference)->Arg(1)->Arg(2)->UseRealTime();
 BENCHMARK_TEMPLATE(BM_R_3d_production, scheme::ReferenceScalar)->Arg(1)->UseRealTime();
+
+// The same beside range(1) busy processes (children spinning until killed), as on a
+// laptop or a shared node: with spin-waiting barriers two threads ran 10x slower than one
+// there (docs/hydro.md, "Threads"). Real time; compare with the one-thread row of the
+// same run, not with the quiet rows.
+static void BM_R_3d_production_beside_busy(benchmark::State& state) {
+  Solver<3, model::Spheres> s(production<3>(static_cast<int>(state.range(0))));
+  std::vector<pid_t> busy;
+  for (int k = 0; k < state.range(1); ++k) {
+    const pid_t pid = fork();
+    if (pid == 0)
+      for (;;) asm volatile("" ::: "memory");  // the competitor: a busy loop until SIGKILL
+    if (pid > 0) busy.push_back(pid);
+  }
+  if (static_cast<int>(busy.size()) != state.range(1)) state.SkipWithError("fork failed");
+  run(state, s, 1.0);
+  for (const pid_t pid : busy) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+}
+BENCHMARK(BM_R_3d_production_beside_busy)
+    ->ArgsProduct({{1, 2}, {1}})
+    ->ArgNames({"threads", "busy"})
+    ->UseRealTime();
 
 // The same two cases with [RC]'s blend for the low-density smoothing of u instead of the
 // default momentum-conserving flux form (docs/hydro.md), to price the flux form.
@@ -127,7 +157,7 @@ BENCHMARK_TEMPLATE(BM_M_column_cycle, step::SspRk2)->Unit(benchmark::kMillisecon
 BENCHMARK_TEMPLATE(BM_M_column_cycle, step::Ars222)->Unit(benchmark::kMillisecond);
 
 // Scheme M on the 3-D production grid (11 x 11 x 1280 cells; one thread: scheme M has no
-// OpenMP path).
+// threaded path).
 template <class Stepper>
 static void BM_M_3d_production(benchmark::State& state) {
   Solver<3, model::Spheres, scheme::Muscl, Stepper> s(production<3>(1));

@@ -1,4 +1,3 @@
 # Granular hydrodynamics examples.
-find_package(OpenMP)
 add_executable(hydro_column hydro_column.cpp)
 target_link_libraries(hydro_column PRIVATE shaken::shaken shaken_warnings)

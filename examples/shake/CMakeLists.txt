@@ -31,17 +31,6 @@ target_link_libraries(shake PRIVATE shaken::shaken CLI11::CLI11 nlohmann_json::n
                                     Threads::Threads shaken_warnings)
 target_include_directories(shake PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(shake PRIVATE SHAKEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# `shake hydro --threads`: only the 2-D/3-D translation units are compiled with OpenMP, so
-# the column runs of the reproduction are built exactly as without it.
-find_package(OpenMP)
-if(OpenMP_CXX_FOUND)
-  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/shake_hydro2.cpp
-                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro3.cpp
-                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro_imex2.cpp
-                              ${CMAKE_CURRENT_BINARY_DIR}/shake_hydro_imex3.cpp PROPERTIES
-                              COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
-  target_link_libraries(shake PRIVATE ${OpenMP_CXX_LIBRARIES})
-endif()
 
 # The main job: the reproduction at the quick protocol (workflow preset `demo`).
 add_test(NAME demo.reproduce_quick

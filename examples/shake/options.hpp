@@ -94,7 +94,7 @@ struct HydroOptions : PointOptions {
   /// (ReferenceControls::temperature_sensor_dissipation; 0 = off, default 0.25)
   double t_sensor_dissipation = 0.25;
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
-  /// OpenMP threads over the columns of a 2-D/3-D grid. Not part of run.json: the results
+  /// Threads over the columns of a 2-D/3-D grid (scheme R). Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
   int threads = 1;
 };
@@ -188,7 +188,7 @@ inline const auto& hydro_table() {
              "scheme R: kappa2 in [0, 0.5] of the sensor-switched second-difference dissipation of T (0 = off; "
              "docs/hydro.md)",
              scheme_r, 0, 0, zero),
-      option("threads", nullptr, SHAKE_MEMBER(threads), "OpenMP threads over the columns of a 2-D/3-D grid",
+      option("threads", nullptr, SHAKE_MEMBER(threads), "threads over the columns of a 2-D/3-D grid (scheme R)",
              no_json, 1, max_threads));
   return table;
 }

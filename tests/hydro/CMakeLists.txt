@@ -1,13 +1,9 @@
 # Granular hydrodynamics: unit tests (label hydro) and long physics checks (label validation).
-find_package(OpenMP)
 shaken_add_tests(hydro_model_tests LABEL hydro SOURCES test_model.cpp)
 shaken_add_tests(hydro_solver_tests LABEL hydro SOURCES test_solver.cpp)
 shaken_add_tests(hydro_physics_tests LABEL hydro
   SOURCES test_haff.cpp test_hydrostatic.cpp test_sound.cpp)
 shaken_add_tests(hydro_dims_tests LABEL hydro SOURCES test_dims.cpp)
-if(OpenMP_CXX_FOUND)  # the threaded scheme-R path against the one-thread path
-  target_link_libraries(hydro_dims_tests PRIVATE OpenMP::OpenMP_CXX)
-endif()
 shaken_add_tests(hydro_stabilisation_tests LABEL hydro SOURCES test_stabilisation.cpp test_filter.cpp)
 shaken_add_tests(hydro_horizontal_tests LABEL hydro SOURCES test_horizontal_dissipation.cpp)
 shaken_add_tests(hydro_momentum_tests LABEL hydro SOURCES test_momentum.cpp test_smoothing_kernels.cpp)

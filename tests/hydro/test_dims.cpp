@@ -107,8 +107,7 @@ TEST_CASE("SIMD path equals the scalar path (1-D column and 3-D box)") {
   }
 }
 
-TEST_CASE("scheme R: two OpenMP threads give the one-thread state bit for bit (3-D, lateral noise)") {
-#if defined(_OPENMP)
+TEST_CASE("scheme R: two and five threads give the one-thread state bit for bit (3-D, lateral noise)") {
   Params<3, model::Spheres> q;
   q.shaking = shaken::Shaking::from_S_Gamma(8.0, 2.84, 4.30);
   q.Lz = 20.0;
@@ -118,22 +117,25 @@ TEST_CASE("scheme R: two OpenMP threads give the one-thread state bit for bit (3
   Solver<3, model::Spheres, scheme::Reference> one(q);
   q.threads = 2;
   Solver<3, model::Spheres, scheme::Reference> two(q);
+  q.threads = 5;  // 3 x 4 columns: unequal shares (3, 3, 2, 2, 2), more threads than cores
+  Solver<3, model::Spheres, scheme::Reference> five(q);
   for (int i = 0; i < 300; ++i) {
     one.step();
     two.step();
+    five.step();
   }
-  for (int f = 0; f < 5; ++f) {
-    CAPTURE(f);
-    CHECK(one.state().fields[f] == two.state().fields[f]);
+  for (const auto* s : {&two, &five}) {
+    for (int f = 0; f < 5; ++f) {
+      CAPTURE(f);
+      CHECK(one.state().fields[f] == s->state().fields[f]);
+    }
+    CHECK(one.state().dt == s->state().dt);
+    CHECK(one.column_mass() == s->column_mass());
+    CHECK(one.diagnostics().density_floor.count == s->diagnostics().density_floor.count);
+    CHECK(one.diagnostics().density_floor.first_cell == s->diagnostics().density_floor.first_cell);
+    CHECK(one.diagnostics().negative_T.count == s->diagnostics().negative_T.count);
   }
-  CHECK(one.state().dt == two.state().dt);
-  CHECK(one.column_mass() == two.column_mass());
-  CHECK(one.diagnostics().density_floor.count == two.diagnostics().density_floor.count);
-  CHECK(one.diagnostics().density_floor.first_cell == two.diagnostics().density_floor.first_cell);
   CHECK(one.diagnostics().density_floor.count > 0);  // the floor path was exercised
-#else
-  MESSAGE("built without OpenMP: the threaded path does not exist");
-#endif
 }
 
 TEST_CASE("scheme M: laterally uniform 3-D run equals the 1-D column and conserves mass") {

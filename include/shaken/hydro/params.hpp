@@ -151,7 +151,7 @@ struct Params {
   Initial initial = InitialLayer{};
   ReferenceControls reference{};
   MusclControls muscl{};
-  int threads = 0;                ///< OpenMP threads over columns (0: runtime default)
+  int threads = 0;                ///< threads over columns (core/team.hpp; 0: the hardware's)
   bool stop_on_fault = true;      ///< throw SolverFault on NaN/inf
   /// The step watchdog: every 10^4 steps the clock must have advanced by 10^-4 (a mean
   /// step of 10^-8 √(σ/g), a thousand times below scheme R's floor dt_min and ten thousand

@@ -1,5 +1,5 @@
 #pragma once
-// Internal helpers shared by the schemes: compile-time loops, OpenMP pragmas, column
+// Internal helpers shared by the schemes: compile-time loops, column
 // neighbour tables, symmetric-tensor indexing, wall-aware filters.
 
 #include <array>
@@ -9,13 +9,6 @@
 #include <vector>
 
 #include "shaken/hydro/grid.hpp"
-
-#if defined(_OPENMP)
-#include <omp.h>
-#define SHAKEN_HYDRO_PRAGMA(x) _Pragma(#x)
-#else
-#define SHAKEN_HYDRO_PRAGMA(x)
-#endif
 
 namespace shaken::hydro::detail {
 

@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "shaken/core/team.hpp"
 #include "shaken/hydro/detail/common.hpp"
 #include "shaken/hydro/detail/smoothing.hpp"
 #include "shaken/hydro/grid.hpp"
@@ -293,12 +294,20 @@ class ReferenceEngine {
                             double kappa2 = 0.0);
 
   // ------------------------------------------------------------ stabilisation
-  int nthreads() const {
-#if defined(_OPENMP)
-    return threads_ > 0 ? threads_ : omp_get_max_threads();
-#else
-    return 1;
-#endif
+  /// body(c) for every column c, the columns shared among the team (static shares; one
+  /// column: the caller alone). No column's result depends on which thread computes it.
+  template <class F>
+  void for_columns(F&& body) const {
+    for_columns_of_members([&](Team::Member&, std::ptrdiff_t c) { body(c); });
+  }
+  /// The same with the member that takes column c (for per-thread partial results).
+  template <class F>
+  void for_columns_of_members(F&& body) const {
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    team_.run(nc > 1, [&](Team::Member& m) {
+      const Share s = m.share(nc);
+      for (std::ptrdiff_t c = s.begin; c < s.end; ++c) body(m, c);
+    });
   }
 
   /// The §4.4 smoothing weight s = exp(-rate n) over an array (batches on the SIMD path,
@@ -311,7 +320,7 @@ class ReferenceEngine {
   }
 
   void smooth_low_density();
-  void smooth_u_flux_form(double* F);
+  void smooth_u_flux_form(Team::Member& m, double* F);
   std::pair<std::uint64_t, std::size_t> clamp_below(double* x, double bound, double value) const;
   bool clip_temperature(bool counted);
   double column_integral(const double* x) const;
@@ -356,7 +365,8 @@ class ReferenceEngine {
   double eps4_ = 0.0, eps4h_ = 0.0, eps4v_ = 0.0, eps2t_ = 0.0;
   std::array<double, D> c2h_{};
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
-  int threads_ = 0;
+  /// the threads over columns (Params::threads; core/team.hpp: barriers that sleep)
+  mutable Team team_{1};
 };
 
 }  // namespace detail

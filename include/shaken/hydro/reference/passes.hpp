@@ -45,7 +45,7 @@ void SHAKEN_REF::init(const P& prm, const Grid<D>& g) {
   cv_ = Model::cv(prm.model);
   area_ = 1.0;
   for (int a = 0; a < D - 1; ++a) area_ *= g.count[a] * g.spacing[a];
-  threads_ = prm.threads;
+  team_ = Team(prm.threads);
   st_.dt = prm.reference.dt_initial;
 }
 
@@ -122,28 +122,26 @@ void SHAKEN_REF::node_a(const Column<D>& col, std::size_t k, Red<T>& red) {
 
 SHAKEN_REF_TEMPLATE
 auto SHAKEN_REF::pass_a() -> Reductions {
-  Reductions total;
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-  [[maybe_unused]] const int nt = threads_ > 0 ? threads_ : 0;
-  SHAKEN_HYDRO_PRAGMA(omp parallel if (nc > 1) num_threads(nt > 0 ? nt : omp_get_max_threads())) {
+  // per column, combined per thread, then over threads (maxima and a NaN probe: the same
+  // in any order and for any partition of the columns)
+  std::vector<Reductions> part(static_cast<std::size_t>(team_.size()));
+  for_columns_of_members([&](Team::Member& m, std::ptrdiff_t c) {
+    const Column<D>& col = cols_[static_cast<std::size_t>(c)];
     Red<double> rs;
     Red<B> rb;
-    SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-    for (std::ptrdiff_t c = 0; c < nc; ++c) {
-      const Column<D>& col = cols_[static_cast<std::size_t>(c)];
-      column_loop([&](auto w, std::size_t k, auto x) {
-        if constexpr (std::is_same_v<decltype(x), double>)
-          node_a<double, decltype(w)::value>(col, k, rs);
-        else
-          node_a<B, decltype(w)::value>(col, k, rb);
-      });
-    }
+    column_loop([&](auto w, std::size_t k, auto x) {
+      if constexpr (std::is_same_v<decltype(x), double>)
+        node_a<double, decltype(w)::value>(col, k, rs);
+      else
+        node_a<B, decltype(w)::value>(col, k, rb);
+    });
     Reductions local;
     fold(local, rs);
     if constexpr (!std::is_same_v<B, double>) fold(local, rb);  // Scalar: all in rs
-    SHAKEN_HYDRO_PRAGMA(omp critical(shaken_hydro_reduce))
-    total.combine(local);
-  }
+    part[static_cast<std::size_t>(m.index())].combine(local);
+  });
+  Reductions total;
+  for (const auto& p : part) total.combine(p);
   return total;
 }
 
@@ -214,24 +212,21 @@ void SHAKEN_REF::node_b(const Column<D>& col, std::size_t k, double dt, double g
 /// update and the dissipations (all, except for the momentum budget).
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::pass_b(double dt, double geff, unsigned parts) {
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-  [[maybe_unused]] const int nt = threads_;
-  SHAKEN_HYDRO_PRAGMA(omp parallel for schedule(static) if (nc > 1) num_threads(nt > 0 ? nt : omp_get_max_threads()))
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+  for_columns([&](std::ptrdiff_t c) {
     const Column<D>& col = cols_[static_cast<std::size_t>(c)];
     if (parts & kNodes)
       column_loop([&](auto w, std::size_t k, auto x) {
         node_b<decltype(x), decltype(w)::value>(col, k, dt, geff);
       });
     if ((parts & kDensityDissipation) && eps4_ > 0.0) density_dissipation(col.base, dt);
-    if (!(parts & kOtherDissipation)) continue;
+    if (!(parts & kOtherDissipation)) return;
     if (eps4v_ > 0.0)
       for (int f = Fi::u0; f < Fi::T; ++f) vertical_dissipation(f, col.base, dt, eps4v_);
     if (eps4v_ > 0.0 || eps2t_ > 0.0)
       vertical_dissipation(Fi::T, col.base, dt, eps4v_, false, eps2t_);
     if constexpr (D > 1)
       if (eps4h_ > 0.0) horizontal_density_dissipation(col, dt);
-  }
+  });
 }
 
 /// Fourth-difference dissipation of n along the horizontal axes

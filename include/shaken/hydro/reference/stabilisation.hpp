@@ -12,9 +12,9 @@ namespace shaken::hydro::detail {
 
 /// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
 /// separable three-point filter along z, y and x (periodic; filter_column); u by default
-/// in momentum-conserving flux form instead (smooth_u_flux_form). One parallel
-/// region; every `omp for` and `omp single` ends in a barrier, so each stage sees the
-/// previous one complete.
+/// in momentum-conserving flux form instead (smooth_u_flux_form). One parallel run of
+/// the team; every for_each and single ends in a barrier, so each stage sees the previous
+/// one complete.
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::smooth_low_density() {
   const int nz = grid_.nz();
@@ -25,27 +25,24 @@ void SHAKEN_REF::smooth_low_density() {
   constexpr double third = 1.0 / 3.0;
   const double* s = s_.data();
   const bool conservative = prm_.reference.momentum_conserving_smoothing;
-  [[maybe_unused]] const int nt = nthreads();
-  SHAKEN_HYDRO_PRAGMA(omp parallel num_threads(nt) if (nc > 1)) {
-    SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-    for (std::ptrdiff_t j = 0; j < nb; ++j) {
+  team_.run(nc > 1, [&](Team::Member& team) {
+    team.for_each(nb, [&](std::ptrdiff_t j) {
       const std::size_t b = static_cast<std::size_t>(j) * block;
       const std::size_t m = std::min(block, N - b);
       const double* n = st_.fields[Fi::n].data() + b;
       smoothing_weights(n, s_.data() + b, m);
       if (conservative)  // the flux form's a_i = n_i s_i / 3
         for (std::size_t i = 0; i < m; ++i) a_[b + i] = third * n[i] * s[b + i];
-    }
+    });
     std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
-    if (conservative) smooth_u_flux_form(h.data());  // u; h as the kernels' scratch
+    if (conservative) smooth_u_flux_form(team, h.data());  // u; h as the kernels' scratch
     // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
     // reads only X), blended into tmp1_, and the arrays swapped. T < 0 counted per column
     // on the way (for clip_temperature, which then reads only columns with hits).
     for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
       const double* x = st_.fields[f].data();
       double* o = tmp1_.data();
-      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-      for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      team.for_each(nc, [&](std::ptrdiff_t c) {
         const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
         filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
         std::uint32_t neg = 0;
@@ -55,11 +52,10 @@ void SHAKEN_REF::smooth_low_density() {
           neg += y < 0.0 ? 1u : 0u;
         }
         if (f == Fi::T) negative_[cc] = neg;
-      }
-      SHAKEN_HYDRO_PRAGMA(omp single)
-      std::swap(st_.fields[f], tmp1_);
+      });
+      team.single([&] { std::swap(st_.fields[f], tmp1_); });
     }
-  }
+  });
 }
 
 /// The momentum-conserving low-density smoothing of u (ReferenceControls::
@@ -76,10 +72,10 @@ void SHAKEN_REF::smooth_low_density() {
 /// the face weight, a thin node between the plate's dense gas and the layer is left
 /// undamped and its u_z grows into the odd-even fault of docs/hydro.md, S = 50, Γ = 2.84
 /// at f t = 1.05), and nothing for the tangential components (free slip); the wall nodes
-/// are left to the boundary conditions. Called inside the parallel region of
-/// smooth_low_density (orphaned `omp for`); F is nz values of the thread's scratch.
+/// are left to the boundary conditions. Called by every member of smooth_low_density's
+/// team (`team`); F is nz values of the thread's scratch.
 SHAKEN_REF_TEMPLATE
-void SHAKEN_REF::smooth_u_flux_form(double* F) {
+void SHAKEN_REF::smooth_u_flux_form(Team::Member& team, double* F) {
   const int nz = grid_.nz();
   const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
   const double* n = st_.fields[Fi::n].data();
@@ -93,8 +89,7 @@ void SHAKEN_REF::smooth_u_flux_form(double* F) {
     for (int f = 0; f < D; ++f) along_z(0, f, st_.fields[Fi::u0 + f].data());
   } else {
     for (int axis = 0; axis < D - 1; ++axis) {
-      SHAKEN_HYDRO_PRAGMA(omp for schedule(static))
-      for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      team.for_each(nc, [&](std::ptrdiff_t c) {
         const std::size_t cc = static_cast<std::size_t>(c);
         const Column<D>& col = cols_[cc];
         const std::size_t b = col.base, bp = col.plus[axis], bm = col.minus[axis];
@@ -111,9 +106,10 @@ void SHAKEN_REF::smooth_u_flux_form(double* F) {
                                       o);
         if (axis == D - 2)
           for (int f = 0; f < D; ++f) along_z(cc, f, o[f]);
-      }
-      SHAKEN_HYDRO_PRAGMA(omp single)
-      for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
+      });
+      team.single([&] {
+        for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
+      });
     }
   }
 }
@@ -125,26 +121,27 @@ std::pair<std::uint64_t, std::size_t> SHAKEN_REF::clamp_below(double* x, double 
                                                               double value) const {
   const std::size_t N = grid_.size();
   const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-  std::uint64_t hits = 0;
-  std::size_t first = N;
-  [[maybe_unused]] const int nt = nthreads();
-  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static) reduction(+ : hits) reduction(min : first))
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+  // per thread, then combined (a sum of counts and a minimum: any order gives the same)
+  std::vector<std::pair<std::uint64_t, std::size_t>> part(static_cast<std::size_t>(team_.size()),
+                                                          {0, N});
+  for_columns_of_members([&](Team::Member& m, std::ptrdiff_t c) {
+    auto& [hits, first] = part[static_cast<std::size_t>(m.index())];
     const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
     // a branch-free count first (it vectorises; most columns of most steps have no hit),
     // the reset only in a column that has hits
     std::uint64_t h = 0;
     for (std::size_t i = b; i < b + nz; ++i) h += x[i] < bound ? 1u : 0u;
-    if (h == 0) continue;
+    if (h == 0) return;
     hits += h;
     for (std::size_t i = b; i < b + nz; ++i)
       if (x[i] < bound) {
         first = std::min(first, i);
         x[i] = value;
       }
-  }
-  return {hits, first};
+  });
+  std::pair<std::uint64_t, std::size_t> total{0, N};
+  for (const auto& [h, f] : part) total = {total.first + h, std::min(total.second, f)};
+  return total;
 }
 
 /// T < 0 set to the clip value; `counted`: the smoothing has counted the T < 0 nodes of
@@ -180,17 +177,14 @@ bool SHAKEN_REF::clip_temperature(bool counted) {
 SHAKEN_REF_TEMPLATE
 double SHAKEN_REF::column_integral(const double* x) const {
   const int nz = grid_.nz();
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
   std::vector<double> per_column(cols_.size());
   double* sums = per_column.data();
-  [[maybe_unused]] const int nt = nthreads();
-  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+  for_columns([&](std::ptrdiff_t c) {
     const double* xc = x + cols_[static_cast<std::size_t>(c)].base;
     double s = 0.5 * (xc[0] + xc[nz - 1]);
     for (int k = 1; k < nz - 1; ++k) s += xc[k];
     sums[c] = s;
-  }
+  });
   return mean_of_columns(sums);
 }
 
@@ -203,14 +197,11 @@ void SHAKEN_REF::renormalise_mass(bool initial) {
   double* n = st_.fields[Fi::n].data();
   const double nhalf = kernels::renormalisation_centre<Model>();
   const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-  [[maybe_unused]] const int nt = nthreads();
   double* w = tmp1_.data();
   std::vector<double> sums(2 * cols_.size());
   double* sn = sums.data();
   double* sw = sn + cols_.size();
-  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+  for_columns([&](std::ptrdiff_t c) {
     const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
     simd::for_batches<Width>(b, b + nz, [&](std::size_t i, auto v) {
       simd::store(w + i, kernels::renormalisation_weight(simd::load<decltype(v)>(n + i), nhalf));
@@ -223,7 +214,7 @@ void SHAKEN_REF::renormalise_mass(bool initial) {
     }
     sn[c] = a;
     sw[c] = e;
-  }
+  });
   const double m = mean_of_columns(sn);
   const double target = st_.mass_target;
   if (!initial && !(m > 0.5 * target && m < 2.0 * target)) {
@@ -237,11 +228,10 @@ void SHAKEN_REF::renormalise_mass(bool initial) {
   const double W = mean_of_columns(sw);
   if (!(W > 0.0)) return;
   const double f = deficit / W;
-  SHAKEN_HYDRO_PRAGMA(omp parallel for num_threads(nt) if (nc > 1) schedule(static))
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+  for_columns([&](std::ptrdiff_t c) {
     const std::size_t b = cols_[static_cast<std::size_t>(c)].base;
     for (std::size_t i = b; i < b + nz; ++i) n[i] += f * w[i];
-  }
+  });
 }
 
 SHAKEN_REF_TEMPLATE
