@@ -11,6 +11,7 @@
 //   Team team(2);
 //   team.run([&](Team::Member& m) {
 //     m.for_each(n, [&](std::ptrdiff_t i) { ... });   // static shares, then a barrier
+//     m.for_each_nowait(n, ...);                      // the same without the barrier
 //     m.single([&] { ... });                          // thread 0 alone, then a barrier
 //   });
 //
@@ -94,9 +95,15 @@ class Team {
     /// body(i) for this thread's share of [0, n), then a barrier (as `omp for`).
     template <class F>
     void for_each(std::ptrdiff_t n, F&& body) {
+      for_each_nowait(n, body);
+      barrier();
+    }
+    /// The same without the barrier (as `omp for nowait`): for a stage whose results no
+    /// other thread reads before the run ends.
+    template <class F>
+    void for_each_nowait(std::ptrdiff_t n, F&& body) {
       const Share s = share(n);
       for (std::ptrdiff_t i = s.begin; i < s.end; ++i) body(i);
-      barrier();
     }
     /// f() on thread 0 only, then a barrier (as `omp single`).
     template <class F>

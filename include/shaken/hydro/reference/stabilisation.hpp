@@ -13,8 +13,11 @@ namespace shaken::hydro::detail {
 /// §4.4 low-density smoothing of u and T: X <- X + s (X̄ - X), s = exp(-rate n), X̄ the
 /// separable three-point filter along z, y and x (periodic; filter_column); u by default
 /// in momentum-conserving flux form instead (smooth_u_flux_form). One parallel run of
-/// the team; every for_each and single ends in a barrier, so each stage sees the previous
-/// one complete.
+/// the team with a barrier wherever a stage reads what the previous one wrote in other
+/// columns: after the weights, between the flux form's horizontal sweeps, after each
+/// blended field but the last. The last stages (the flux form's last sweep, the blend of
+/// T) read nothing the other writes: they end with the run, and the arrays they wrote into
+/// are swapped in after it.
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::smooth_low_density() {
   const int nz = grid_.nz();
@@ -37,12 +40,13 @@ void SHAKEN_REF::smooth_low_density() {
     std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
     if (conservative) smooth_u_flux_form(team, h.data());  // u; h as the kernels' scratch
     // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
-    // reads only X), blended into tmp1_, and the arrays swapped. T < 0 counted per column
-    // on the way (for clip_temperature, which then reads only columns with hits).
+    // reads only X), blended into tmp1_, and the arrays swapped (T's after the run). T < 0
+    // counted per column on the way (for clip_temperature, which then reads only columns
+    // with hits).
     for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
       const double* x = st_.fields[f].data();
       double* o = tmp1_.data();
-      team.for_each(nc, [&](std::ptrdiff_t c) {
+      team.for_each_nowait(nc, [&](std::ptrdiff_t c) {
         const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
         filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
         std::uint32_t neg = 0;
@@ -53,9 +57,15 @@ void SHAKEN_REF::smooth_low_density() {
         }
         if (f == Fi::T) negative_[cc] = neg;
       });
+      if (f == Fi::T) break;
+      team.barrier();  // every thread done reading field f before its array becomes tmp1_
       team.single([&] { std::swap(st_.fields[f], tmp1_); });
     }
   });
+  std::swap(st_.fields[Fi::T], tmp1_);
+  // the flux form's sweeps alternate between the fields and su_: an odd count ends in su_
+  if (conservative && (D - 1) % 2 == 1)
+    for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
 }
 
 /// The momentum-conserving low-density smoothing of u (ReferenceControls::
@@ -88,27 +98,27 @@ void SHAKEN_REF::smooth_u_flux_form(Team::Member& team, double* F) {
   if constexpr (D == 1) {
     for (int f = 0; f < D; ++f) along_z(0, f, st_.fields[Fi::u0 + f].data());
   } else {
+    // axis a reads the fields and writes su_ for even a, the other way round for odd a (no
+    // swap: smooth_low_density swaps after its run when D - 1 is odd)
     for (int axis = 0; axis < D - 1; ++axis) {
-      team.for_each(nc, [&](std::ptrdiff_t c) {
+      if (axis > 0) team.barrier();  // the previous sweep complete in every column
+      team.for_each_nowait(nc, [&](std::ptrdiff_t c) {
         const std::size_t cc = static_cast<std::size_t>(c);
         const Column<D>& col = cols_[cc];
         const std::size_t b = col.base, bp = col.plus[axis], bm = col.minus[axis];
         std::array<const double*, D> x0, xp, xm;
         std::array<double*, D> o;
         for (int f = 0; f < D; ++f) {
-          const double* x = st_.fields[Fi::u0 + f].data();
+          const double* x = (axis % 2 == 0 ? st_.fields[Fi::u0 + f] : su_[f]).data();
           x0[f] = x + b;
           xp[f] = x + bp;
           xm[f] = x + bm;
-          o[f] = su_[f].data() + b;
+          o[f] = (axis % 2 == 0 ? su_[f] : st_.fields[Fi::u0 + f]).data() + b;
         }
         smooth_faces_across<D, Width>(nz, n + b, n + bp, n + bm, a + b, a + bp, a + bm, x0, xp, xm,
                                       o);
         if (axis == D - 2)
           for (int f = 0; f < D; ++f) along_z(cc, f, o[f]);
-      });
-      team.single([&] {
-        for (int f = 0; f < D; ++f) std::swap(st_.fields[Fi::u0 + f], su_[f]);
       });
     }
   }
