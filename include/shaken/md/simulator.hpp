@@ -206,12 +206,12 @@ class EventDriven {
   Vec<Dim> momentum() const { return total_momentum<Dim>(particles(), now_, g_); }
   /// Granular temperature of the whole system, Σ|v − V_cm|²/(d N).
   double temperature() const { return granular_temperature<Dim>(particles(), now_, g_); }
-  /// Bytes of particle, candidate, neighbour-search and queue storage.
+  /// Bytes of particle (stored and sampled), candidate, neighbour-search and queue storage.
   std::size_t memory_bytes() const {
     std::size_t q = 0;
     if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
-    return ps_.capacity() * sizeof(ParticleState<Dim>) + cnt_.capacity() * 4 +
-           scan_.memory_bytes() + nb_.memory_bytes() + q;
+    return (ps_.capacity() + snap_.capacity()) * sizeof(ParticleState<Dim>) +
+           cnt_.capacity() * 4 + scan_.memory_bytes() + nb_.memory_bytes() + q;
   }
 
  private:
@@ -356,11 +356,14 @@ class EventDriven {
     if (nb_.on_exit(i, e.j, a, scan_, frame()) == AfterExit::rescan) predict(i);
     else schedule(i);
   }
+  // A sample reads copies advanced to t_j (physics.md §2.7): the stored states keep their
+  // local times, so the trajectory does not depend on the samples, to the last bit.
   void process_sample(const Event& e) {
     ++counters_.sample;
     counters_.record(e);
-    for (auto& p : ps_) advance(p, now_, g_);
-    const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(ps_)};
+    snap_.resize(observers_.empty() ? 0 : ps_.size());  // (keeps its capacity)
+    for (std::size_t i = 0; i < snap_.size(); ++i) snap_[i] = advanced(ps_[i], now_, g_);
+    const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(snap_)};
     for (auto& f : observers_) f(snap);
     ++tt_.next_sample;
     push_sample();
@@ -382,6 +385,7 @@ class EventDriven {
   double last_collision_t_ = -1.0;
   double initial_energy_ = 0.0;
   std::vector<ParticleState<Dim>> ps_;
+  std::vector<ParticleState<Dim>> snap_;  ///< the particles at the sample time (observers' view)
   std::vector<std::uint32_t> cnt_;
   Scan scan_;
   search_type nb_;
