@@ -25,6 +25,7 @@
 #include "shaken/core/dim.hpp"
 #include "shaken/core/error.hpp"
 #include "shaken/core/stall.hpp"
+#include "shaken/md/at_time.hpp"
 #include "shaken/md/check.hpp"
 #include "shaken/md/collide.hpp"
 #include "shaken/md/event.hpp"
@@ -190,8 +191,8 @@ class EventDriven {
   std::span<const ParticleState<Dim>> particles() const noexcept { return ps_; }
   /// Copies of all particle states advanced to the current time.
   std::vector<ParticleState<Dim>> particles_now() const {
-    std::vector<ParticleState<Dim>> out(ps_);
-    for (auto& p : out) advance(p, now_, g_);
+    std::vector<ParticleState<Dim>> out;
+    states_at<Dim>(ps_, now_, g_, out);
     return out;
   }
   /// The full state (positions at their local times; call synchronize() first for a
@@ -356,15 +357,15 @@ class EventDriven {
     if (nb_.on_exit(i, e.j, a, scan_, frame()) == AfterExit::rescan) predict(i);
     else schedule(i);
   }
-  // A sample reads copies advanced to t_j (physics.md §2.7): the stored states keep their
-  // local times, so the trajectory does not depend on the samples, to the last bit.
+  // A sample reads copies at t_j (at_time.hpp): the run's states and queue stay as they were.
   void process_sample(const Event& e) {
     ++counters_.sample;
     counters_.record(e);
-    snap_.resize(observers_.empty() ? 0 : ps_.size());  // (keeps its capacity)
-    for (std::size_t i = 0; i < snap_.size(); ++i) snap_[i] = advanced(ps_[i], now_, g_);
-    const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(snap_)};
-    for (auto& f : observers_) f(snap);
+    if (!observers_.empty()) {
+      states_at<Dim>(ps_, now_, g_, snap_);  // (no allocation after the first)
+      const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(snap_)};
+      for (auto& f : observers_) f(snap);
+    }
     ++tt_.next_sample;
     push_sample();
   }
