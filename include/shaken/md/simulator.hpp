@@ -25,6 +25,7 @@
 #include "shaken/core/dim.hpp"
 #include "shaken/core/error.hpp"
 #include "shaken/core/stall.hpp"
+#include "shaken/md/at_time.hpp"
 #include "shaken/md/check.hpp"
 #include "shaken/md/collide.hpp"
 #include "shaken/md/event.hpp"
@@ -190,8 +191,8 @@ class EventDriven {
   std::span<const ParticleState<Dim>> particles() const noexcept { return ps_; }
   /// Copies of all particle states advanced to the current time.
   std::vector<ParticleState<Dim>> particles_now() const {
-    std::vector<ParticleState<Dim>> out(ps_);
-    for (auto& p : out) advance(p, now_, g_);
+    std::vector<ParticleState<Dim>> out;
+    states_at<Dim>(ps_, now_, g_, out);
     return out;
   }
   /// The full state (positions at their local times; call synchronize() first for a
@@ -206,12 +207,12 @@ class EventDriven {
   Vec<Dim> momentum() const { return total_momentum<Dim>(particles(), now_, g_); }
   /// Granular temperature of the whole system, Σ|v − V_cm|²/(d N).
   double temperature() const { return granular_temperature<Dim>(particles(), now_, g_); }
-  /// Bytes of particle, candidate, neighbour-search and queue storage.
+  /// Bytes of particle (stored and sampled), candidate, neighbour-search and queue storage.
   std::size_t memory_bytes() const {
     std::size_t q = 0;
     if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
-    return ps_.capacity() * sizeof(ParticleState<Dim>) + cnt_.capacity() * 4 +
-           scan_.memory_bytes() + nb_.memory_bytes() + q;
+    return (ps_.capacity() + snap_.capacity()) * sizeof(ParticleState<Dim>) +
+           cnt_.capacity() * 4 + scan_.memory_bytes() + nb_.memory_bytes() + q;
   }
 
  private:
@@ -356,12 +357,15 @@ class EventDriven {
     if (nb_.on_exit(i, e.j, a, scan_, frame()) == AfterExit::rescan) predict(i);
     else schedule(i);
   }
+  // A sample reads copies at t_j (at_time.hpp): the run's states and queue stay as they were.
   void process_sample(const Event& e) {
     ++counters_.sample;
     counters_.record(e);
-    for (auto& p : ps_) advance(p, now_, g_);
-    const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(ps_)};
-    for (auto& f : observers_) f(snap);
+    if (!observers_.empty()) {
+      states_at<Dim>(ps_, now_, g_, snap_);  // (no allocation after the first)
+      const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(snap_)};
+      for (auto& f : observers_) f(snap);
+    }
     ++tt_.next_sample;
     push_sample();
   }
@@ -382,6 +386,7 @@ class EventDriven {
   double last_collision_t_ = -1.0;
   double initial_energy_ = 0.0;
   std::vector<ParticleState<Dim>> ps_;
+  std::vector<ParticleState<Dim>> snap_;  ///< the particles at the sample time (observers' view)
   std::vector<std::uint32_t> cnt_;
   Scan scan_;
   search_type nb_;
