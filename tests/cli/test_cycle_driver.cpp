@@ -16,10 +16,21 @@
 namespace fs = std::filesystem;
 
 namespace {
+/// The folders the tests made, removed when the test program ends.
+struct RemovedAtExit {
+  std::vector<fs::path> dirs;
+  ~RemovedAtExit() {
+    std::error_code ec;
+    for (const auto& d : dirs) fs::remove_all(d, ec);
+  }
+};
+RemovedAtExit made;
+
 fs::path fresh_dir(const char* name) {
   const fs::path d =
       fs::temp_directory_path() / (std::string("shaken_cycle_driver_") + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
+  made.dirs.push_back(d);
   fs::create_directories(d);
   std::ofstream(d / "run.json") << "{}";
   return d;
