@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <system_error>
 #include <type_traits>
 #include <thread>
 #include <vector>
@@ -139,21 +140,26 @@ class Team {
 
   /// body(member) on every thread of the team (the caller is thread 0) if `parallel`, else on
   /// the caller alone as a team of one; returns when every thread has finished. The body
-  /// must not throw.
+  /// must not throw: an exception ends the program (std::terminate) rather than leave the
+  /// other members waiting at a barrier for ever. If the threads cannot be started
+  /// (std::system_error), the team runs on the caller alone from then on: the results are
+  /// the same.
   template <class F>
   void run(bool parallel, F&& body) {
+    if (parallel && n_ > 1 && !shared_) start();
     if (!parallel || n_ == 1) {
       Member m(0, 1, nullptr);
-      body(m);
+      call(body, m);
       return;
     }
-    if (!shared_) start();
     shared_->task = &body;
-    shared_->invoke = [](void* f, Member& m) { (*static_cast<std::remove_reference_t<F>*>(f))(m); };
+    shared_->invoke = [](void* f, Member& m) noexcept {
+      (*static_cast<std::remove_reference_t<F>*>(f))(m);
+    };
     shared_->go.fetch_add(1, std::memory_order_release);
     shared_->go.notify_all();
     Member m(0, n_, &shared_->barrier);
-    body(m);
+    call(body, m);
     shared_->done.arrive_and_wait();
   }
 
@@ -163,13 +169,22 @@ class Team {
     std::atomic<std::uint32_t> go{0};
     std::atomic<bool> stop{false};
     void* task = nullptr;
-    void (*invoke)(void*, Member&) = nullptr;
+    void (*invoke)(void*, Member&) noexcept = nullptr;
     team_detail::Barrier barrier, done;
   };
 
+  template <class F>
+  static void call(F& body, Member& m) noexcept {
+    body(m);
+  }
   void start() {
     shared_ = std::make_unique<Shared>(n_, spins_);
-    for (int t = 1; t < n_; ++t) workers_.emplace_back([this, t] { work(t); });
+    try {
+      for (int t = 1; t < n_; ++t) workers_.emplace_back([this, t] { work(t); });
+    } catch (const std::system_error&) {
+      stop();  // the threads started so far
+      n_ = 1;
+    }
   }
   void work(int t) {
     Shared& s = *shared_;

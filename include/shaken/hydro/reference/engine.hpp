@@ -367,6 +367,7 @@ class ReferenceEngine {
   double hmin_ = 1.0, cv_ = 1.5, area_ = 1.0;
   /// the threads over columns (Params::threads; core/team.hpp: barriers that sleep)
   mutable Team team_{1};
+  std::vector<double> scratch_;  ///< 2 nz per thread, for the smoothing's column filters
 };
 
 }  // namespace detail

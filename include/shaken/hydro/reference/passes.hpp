@@ -46,6 +46,7 @@ void SHAKEN_REF::init(const P& prm, const Grid<D>& g) {
   area_ = 1.0;
   for (int a = 0; a < D - 1; ++a) area_ *= g.count[a] * g.spacing[a];
   team_ = Team(prm.threads);
+  scratch_.assign(2 * static_cast<std::size_t>(g.nz()) * static_cast<std::size_t>(team_.size()), 0.0);
   st_.dt = prm.reference.dt_initial;
 }
 

@@ -37,8 +37,10 @@ void SHAKEN_REF::smooth_low_density() {
       if (conservative)  // the flux form's a_i = n_i s_i / 3
         for (std::size_t i = 0; i < m; ++i) a_[b + i] = third * n[i] * s[b + i];
     });
-    std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
-    if (conservative) smooth_u_flux_form(team, h.data());  // u; h as the kernels' scratch
+    // the thread's scratch (allocated with the engine: nothing in a run may throw)
+    double* h = scratch_.data() + 2 * static_cast<std::size_t>(nz) * static_cast<std::size_t>(team.index());
+    double* bar = h + nz;
+    if (conservative) smooth_u_flux_form(team, h);  // u; h as the kernels' scratch
     // The blended fields (T, and u in [RC]'s form): X̄ column by column (filter_column
     // reads only X), blended into tmp1_, and the arrays swapped (T's after the run). T < 0
     // counted per column on the way (for clip_temperature, which then reads only columns
@@ -48,7 +50,7 @@ void SHAKEN_REF::smooth_low_density() {
       double* o = tmp1_.data();
       team.for_each_nowait(nc, [&](std::ptrdiff_t c) {
         const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
-        filter_column(cols_, cc, nz, x, third, third, third, h.data(), bar.data());
+        filter_column(cols_, cc, nz, x, third, third, third, h, bar);
         std::uint32_t neg = 0;
         for (int k = 0; k < nz; ++k) {
           const double y = kernels::smoothing_blend(x[b + k], s[b + k], bar[k]);
