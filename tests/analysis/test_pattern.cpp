@@ -104,6 +104,17 @@ TEST_CASE("1-D cosine on a grid wavenumber: lambda, S and the amplitude exact") 
   }
 }
 
+TEST_CASE("the amplitude is the r.m.s. about the mean: an offset changes S(0) only") {
+  const PatternGrid g{24, 20, 12.0, 10.0};
+  const double a = 0.3;
+  auto f = plane(g, a, 2, 3);
+  for (double& v : f) v += 5.0;
+  const auto pm = measure_pattern(f, g);
+  CHECK(pm.sf.at(0, 0) == doctest::Approx(25.0 * g.size()).epsilon(1e-12));
+  CHECK(pm.amplitude.rms == doctest::Approx(a / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(pm.dominant.lambda == doctest::Approx(1.0 / std::hypot(2 / g.Lx, 3 / g.Ly)).epsilon(1e-12));
+}
+
 TEST_CASE("cosine between grid wavenumbers: k* within half the grid step, 1-D and 2-D") {
   // A wave of mode m + ε does not fit the periodic box; its power leaks over the grid modes
   // around it. The half-maximum peak holds m alone while S(m + 1)/S(m) ≈ ε²/(1 − ε)² < ½

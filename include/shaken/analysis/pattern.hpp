@@ -14,8 +14,8 @@
 // * dominant_wavenumber: the peak is the bin b* ≥ 1 of largest S̄ with its contiguous
 //   neighbours whose S̄ ≥ S̄(b*)/2; k* = Σ S(k)|k| / Σ S(k) over the modes of the peak (the
 //   S-weighted mean, no parabolic refinement), λ = 2π / k*.
-// * pattern_amplitude: A = (Σ_k S / N)^{1/2}, the r.m.s. of δ (the order parameter), and
-//   A_peak = (Σ_peak S / N)^{1/2}, the r.m.s. of the part of δ in the peak.
+// * pattern_amplitude: A = (Σ_{k≠0} S / N)^{1/2}, the r.m.s. of δ about its mean (the order
+//   parameter), and A_peak = (Σ_peak S / N)^{1/2}, the r.m.s. of the part of δ in the peak.
 
 #include <cmath>
 #include <complex>
@@ -190,12 +190,12 @@ inline DominantWavenumber dominant_wavenumber(const StructureFactor& sf, const R
 }
 
 struct PatternAmplitude {
-  double rms = 0.0;       ///< A = (Σ_k S / N)^{1/2}
+  double rms = 0.0;       ///< A = (Σ_{k≠0} S / N)^{1/2}
   double peak_rms = 0.0;  ///< A_peak = (Σ_peak S / N)^{1/2}
 };
 
 inline PatternAmplitude pattern_amplitude(const StructureFactor& sf, const DominantWavenumber& d) {
-  double total = 0.0;
+  double total = -sf.s[0];  // k = 0 left out: the r.m.s. about the mean, whatever δ's mean
   for (const double v : sf.s) total += v;
   const double n = sf.grid.size();
   return {std::sqrt(total / n), std::sqrt(d.peak_power / n)};
