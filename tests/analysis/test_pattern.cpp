@@ -9,43 +9,13 @@
 
 #include <doctest/doctest.h>
 
+#include "analysis/pattern_fields.hpp"
 #include "shaken/analysis/pattern.hpp"
 
 using namespace shaken::analysis;
+using namespace pattern_fields;
 
 namespace {
-constexpr double two_pi = 2.0 * std::numbers::pi;
-
-/// f(x, y) sampled at x = ix Lx/nx, y = iy Ly/ny, stored f[ix ny + iy].
-template <class F>
-std::vector<double> sample(const PatternGrid& g, F f) {
-  std::vector<double> v(static_cast<std::size_t>(g.size()));
-  for (int ix = 0; ix < g.nx; ++ix)
-    for (int iy = 0; iy < g.ny; ++iy)
-      v[static_cast<std::size_t>(ix * g.ny + iy)] = f(ix * g.Lx / g.nx, iy * g.Ly / g.ny);
-  return v;
-}
-
-/// a cos(kx x + ky y + phi) with k = 2π (mx/Lx, my/Ly), mx, my possibly non-integer.
-std::vector<double> plane(const PatternGrid& g, double a, double mx, double my, double phi = 0.4) {
-  return sample(g, [&](double x, double y) {
-    return a * std::cos(two_pi * (mx * x / g.Lx + (g.ny > 1 ? my * y / g.Ly : 0.0)) + phi);
-  });
-}
-
-std::vector<double> add(std::vector<double> a, const std::vector<double>& b) {
-  for (std::size_t j = 0; j < a.size(); ++j) a[j] += b[j];
-  return a;
-}
-
-std::vector<double> noise(const PatternGrid& g, double sigma, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, sigma);
-  std::vector<double> v(static_cast<std::size_t>(g.size()));
-  for (double& x : v) x = n(rng);
-  return v;
-}
-
 double sum_sq(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v) s += x * x;
@@ -156,13 +126,13 @@ TEST_CASE("2-D stripes along x, along y and oblique: lambda exact on grid modes"
 TEST_CASE("squares and hexagons: amplitude a and a sqrt(3/2), lambda exact") {
   const double a = 0.1;
   const PatternGrid sq{48, 48, 30.0, 30.0};
-  const auto squares = add(plane(sq, a, 5, 0, 0.2), plane(sq, a, 0, 5, 1.1));
+  const auto squares = plane(sq, a, 5, 0, 0.2) + plane(sq, a, 0, 5, 1.1);
   const auto ps = measure_pattern(squares, sq);
   CHECK(ps.amplitude.rms == doctest::Approx(a).epsilon(1e-12));
   CHECK(ps.dominant.lambda == doctest::Approx(30.0 / 5).epsilon(1e-12));
   // three cosines at 120° on an Lx × √3 Lx box: k₁ = 2π(4/Lx, 0), k₂,₃ = 2π(−2/Lx, ±6/Ly)
   const PatternGrid hx{32, 56, 20.0, 20.0 * std::sqrt(3.0)};
-  const auto hex = add(add(plane(hx, a, 4, 0, 0.0), plane(hx, a, -2, 6, 0.0)), plane(hx, a, -2, -6, 0.0));
+  const auto hex = plane(hx, a, 4, 0, 0.0) + plane(hx, a, -2, 6, 0.0) + plane(hx, a, -2, -6, 0.0);
   const auto ph = measure_pattern(hex, hx);
   CHECK(ph.amplitude.rms == doctest::Approx(a * std::sqrt(1.5)).epsilon(1e-12));
   CHECK(ph.dominant.lambda == doctest::Approx(20.0 / 4).epsilon(1e-12));
@@ -173,7 +143,7 @@ TEST_CASE("noise added: lambda and the peak amplitude stay, A^2 = a^2/2 + sigma^
   // 2 × a² N/4) is 1e-3 and moves k* by less than that share × Δk/2.
   const PatternGrid g{64, 64, 40.0, 40.0};
   const double a = 0.1, sigma = 0.02;
-  const auto f = add(plane(g, a, 8, 0), noise(g, sigma, 7u));
+  const auto f = plane(g, a, 8, 0) + noise(g, sigma, 7u);
   const auto pm = measure_pattern(f, g);
   CHECK(std::abs(pm.dominant.k - two_pi * 8 / g.Lx) <= 1e-3 * g.dk());
   // A² = a²/2 + (2/N) Σ s_j n_j + (1/N) Σ n_j²: mean a²/2 + σ², variance (2a²σ² + 2σ⁴)/N;

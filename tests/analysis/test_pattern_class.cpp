@@ -8,42 +8,13 @@
 
 #include <doctest/doctest.h>
 
+#include "analysis/pattern_fields.hpp"
 #include "shaken/analysis/pattern_class.hpp"
 
 using namespace shaken::analysis;
+using namespace pattern_fields;
 
 namespace {
-constexpr double two_pi = 2.0 * std::numbers::pi;
-constexpr double deg = std::numbers::pi / 180.0;
-
-/// a cos(2π (mx x/Lx + my y/Ly) + phi) at x = ix Lx/nx, y = iy Ly/ny, stored [ix ny + iy].
-std::vector<double> plane(const PatternGrid& g, double a, double mx, double my, double phi = 0.4) {
-  std::vector<double> v(static_cast<std::size_t>(g.size()));
-  for (int ix = 0; ix < g.nx; ++ix)
-    for (int iy = 0; iy < g.ny; ++iy)
-      v[static_cast<std::size_t>(ix * g.ny + iy)] =
-          a * std::cos(two_pi * (mx * ix / g.nx + my * iy / g.ny) + phi);
-  return v;
-}
-
-std::vector<double> noise(const PatternGrid& g, double sigma, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, sigma);
-  std::vector<double> v(static_cast<std::size_t>(g.size()));
-  for (double& x : v) x = n(rng);
-  return v;
-}
-
-std::vector<double> operator+(std::vector<double> a, const std::vector<double>& b) {
-  for (std::size_t j = 0; j < a.size(); ++j) a[j] += b[j];
-  return a;
-}
-
-std::vector<double> operator*(double c, std::vector<double> a) {
-  for (double& x : a) x *= c;
-  return a;
-}
-
 PatternClass classify(const std::vector<double>& f, const PatternGrid& g, double noise_level) {
   ClassifyParams p;
   p.noise_level = noise_level;
