@@ -70,9 +70,15 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
   // g (z - z_cm) / (N T), is below 1 % at the top of the checked range.
   p.layer = Layer<3>::with_particles({20.0, 20.0}, 80.0, 600);
   p.temperature = 5.0;
+  // 12 000 samples over 6 000 time units: at the top of the checked range (n ≈ 0.02, four
+  // particles per bin and sample, correlated over a few time units) the statistical error
+  // of n T Z / (weight above) is ≈ 0.6 %. With 3 000 samples it was ≈ 1.2-2 %, and the 3 %
+  // check failed there by chance once the trajectory stopped depending on sampling (worst
+  // deviations over seeds 1-8: 1.2-3.5 % with 3 000 samples, 0.8-1.5 % with 12 000; the
+  // mean deviation -0.1 to -0.6 % either way: no bias).
   p.sample_start = 50.0;
   p.sample_interval = 0.5;
-  p.sample_count = 3000;
+  p.sample_count = 12000;
   EventDriven<3, restitution::Elastic> sim(p);
   PooledPhaseProfiles<3> acc(p.layer, 0.5, 1);
   double Tsum = 0.0;
@@ -84,8 +90,8 @@ TEST_CASE("barometric profile: p_zz(z) = weight above z with p = n T Z_CS(n)") {
     Tsum += k / (3.0 * 600.0);
     ++snaps;
   });
-  sim.run_until(50.0 + 0.5 * 3000);
-  REQUIRE(snaps == 3000);
+  sim.run_until(50.0 + 0.5 * 12000);
+  REQUIRE(snaps == 12000);
   const double T = Tsum / snaps;
   const auto prof = acc.total();
   const double C = 400.0, dz = 0.5;
