@@ -55,7 +55,7 @@ class EventDriven {
   using params_type = Params<Dim, Restitution>;
   using state_type = State<Dim>;
   using walls_type = Walls;
-  using Observer = std::function<void(const Snapshot<Dim>&)>;
+  using Observer = typename Observers<Dim>::Observer;
   static constexpr int dim = Dim;
   static constexpr bool periodic_vertical = Walls::periodic_vertical;
   static constexpr double radius = 0.5;
@@ -167,7 +167,7 @@ class EventDriven {
     if (finite > 0) queue_.tune(now_, sum_tau / static_cast<double>(finite * finite) + 1e-300);
     ++counters_.syncs;
   }
-  void add_observer(Observer f) { observers_.push_back(std::move(f)); }
+  void add_observer(Observer f) { observers_.add(std::move(f)); }
   // ----------------------------------------------------------------- accessors
   double time() const noexcept { return now_; }
   const Counters& counters() const noexcept { return counters_; }
@@ -211,7 +211,7 @@ class EventDriven {
   std::size_t memory_bytes() const {
     std::size_t q = 0;
     if constexpr (requires { queue_.memory_bytes(); }) q = queue_.memory_bytes();
-    return (ps_.capacity() + snap_.capacity()) * sizeof(ParticleState<Dim>) +
+    return ps_.capacity() * sizeof(ParticleState<Dim>) + observers_.memory_bytes() +
            cnt_.capacity() * 4 + scan_.memory_bytes() + nb_.memory_bytes() + q;
   }
 
@@ -361,11 +361,7 @@ class EventDriven {
   void process_sample(const Event& e) {
     ++counters_.sample;
     counters_.record(e);
-    if (!observers_.empty()) {
-      states_at<Dim>(ps_, now_, g_, snap_);  // (no allocation after the first)
-      const Snapshot<Dim> snap{now_, tt_.next_sample, std::span<const ParticleState<Dim>>(snap_)};
-      for (auto& f : observers_) f(snap);
-    }
+    observers_.notify(ps_, now_, g_, tt_.next_sample);
     ++tt_.next_sample;
     push_sample();
   }
@@ -386,7 +382,6 @@ class EventDriven {
   double last_collision_t_ = -1.0;
   double initial_energy_ = 0.0;
   std::vector<ParticleState<Dim>> ps_;
-  std::vector<ParticleState<Dim>> snap_;  ///< the particles at the sample time (observers' view)
   std::vector<std::uint32_t> cnt_;
   Scan scan_;
   search_type nb_;
@@ -396,7 +391,7 @@ class EventDriven {
   Diagnostics diag_{};
   Timetable tt_{};
   std::vector<CycleBudget> budget_;
-  std::vector<Observer> observers_;
+  Observers<Dim> observers_;
   std::uint64_t pops_ = 0;
   Watchdog watchdog_{};
 };
