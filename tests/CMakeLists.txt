@@ -45,6 +45,7 @@ endfunction()
 # Every public header compiles on its own (one generated translation unit per header).
 file(GLOB_RECURSE _headers RELATIVE ${PROJECT_SOURCE_DIR}/include
      CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/shaken/*.hpp)
+list(FILTER _headers EXCLUDE REGEX "^shaken/mpi/")  # they need MPI: tests/mpi checks them
 set(_tus)
 foreach(h IN LISTS _headers)
   string(MAKE_C_IDENTIFIER ${h} id)
@@ -57,7 +58,7 @@ if(SHAKEN_HEADER_CHECK)
   target_link_libraries(shaken_header_check PRIVATE shaken::shaken shaken_warnings)
 endif()
 
-foreach(dir core md hydro analysis io cli docs robustness)
+foreach(dir core md hydro analysis io cli docs robustness mpi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

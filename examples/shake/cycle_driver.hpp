@@ -25,11 +25,14 @@
 
 namespace shake {
 
-/// Where a run writes its checkpoint, and what the checkpoint is checked against on resume.
+/// Where a run writes its checkpoint, and what the checkpoint is checked against on resume;
+/// `writes` false: the run is one of several processes, and another writes (HydroRun).
 struct CheckpointSink {
   std::filesystem::path dir;
   std::string kind, fingerprint;
+  bool writes = true;
   void operator()(std::string payload) const {
+    if (!writes) return;
     shaken::io::write_checkpoint(checkpoint_path(dir), {kind, fingerprint, std::move(payload)});
   }
 };
@@ -69,6 +72,14 @@ concept CycleRun = requires(Run& run, const Run& crun, std::int64_t c, Advance& 
   { crun.checkpoint_payload() } -> std::same_as<std::string>;
 };
 
+/// A decision every process of a run spread over several takes together: the run's
+/// agree(b) (true everywhere if true on any) if it has one, else b.
+template <class Run>
+bool agreed(Run& run, bool b) {
+  if constexpr (requires { run.agree(b); }) return run.agree(b);
+  else return b;
+}
+
 /// The loop's settings.
 struct CycleLoop {
   std::string label;          ///< of the progress bar
@@ -91,16 +102,17 @@ void run_cycles(Run& run, std::int64_t& cycles_done, const CycleLoop& loop, cons
     run.run_cycle(c, advance);
     cycles_done = c;
     bar.update(static_cast<double>(c));
-    const bool stop = stop_requested();
+    // the decisions on the wall clock and the signals, the same in every process of a run
+    const bool stop = agreed(run, stop_requested());
     if (!run.checkpoint_allowed(c)) continue;
     const bool last = c >= loop.total;
-    if (stop || (!last && std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >
-                              loop.checkpoint_seconds)) {
+    if (stop || agreed(run, !last && std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >
+                                        loop.checkpoint_seconds)) {
       sink(run.checkpoint_payload());
       last_good.written(c);
       last_checkpoint = Clock::now();
       if (stop) throw Interrupted(sink.dir.string());
-    } else if (!last && last_good.due()) {
+    } else if (agreed(run, !last && last_good.due())) {
       last_good.keep(c, run.checkpoint_payload());
     }
   }

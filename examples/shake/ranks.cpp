@@ -18,6 +18,8 @@
 
 #ifdef SHAKE_WITH_MPI
 #include <mpi.h>
+
+#include <shaken/mpi/exchange.hpp>
 #endif
 
 namespace shake {
@@ -25,6 +27,7 @@ namespace shake {
 namespace {
 
 Ranks the_ranks;
+bool one_run = false;  // divide_the_run()
 
 /// The size a launcher announces in the environment: Open MPI's mpirun
 /// (OMPI_COMM_WORLD_SIZE), MPICH's and Slurm's PMI (PMI_SIZE); 0 if only PMIx says a
@@ -38,6 +41,7 @@ int launcher_size() {
 }  // namespace
 
 const Ranks& ranks() noexcept { return the_ranks; }
+void divide_the_run() noexcept { one_run = true; }
 
 #ifndef SHAKE_WITH_MPI
 
@@ -51,6 +55,8 @@ RankSession::RankSession() {
 }
 RankSession::~RankSession() = default;
 void rank_barrier() {}
+std::shared_ptr<shaken::hydro::Exchange> grid_exchange(std::array<int, 2>, int) { return nullptr; }
+void check_divisible(std::array<int, 2>) {}
 std::vector<nlohmann::json> run_tasks_over_ranks(const std::vector<Task>& tasks, const std::string& resume_dir) {
   return run_tasks(tasks, 1, resume_dir);  // never reached: ranks() is 0 of 1
 }
@@ -220,6 +226,15 @@ void rank_barrier() {
   MPI_Request request;
   MPI_Ibarrier(MPI_COMM_WORLD, &request);
   wait_for(request);
+}
+
+std::shared_ptr<shaken::hydro::Exchange> grid_exchange(std::array<int, 2> counts, int nz) {
+  if (!the_ranks.distributed() || !one_run) return nullptr;
+  return std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, counts, nz);
+}
+
+void check_divisible(std::array<int, 2> counts) {
+  shaken::mpi::CartesianExchange::process_grid(the_ranks.size, counts);
 }
 
 std::vector<nlohmann::json> run_tasks_over_ranks(const std::vector<Task>& tasks, const std::string& resume_dir) {

@@ -12,8 +12,12 @@
 // differ in cost by 100x, balance dynamically. A task writes the same files whichever rank
 // runs it, so the output is the single-process command's whatever K. At the end rank 0
 // sends every rank the job's exit status.
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <shaken/hydro/partition.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +57,20 @@ const Ranks& ranks() noexcept;
 
 /// Whether this shake was built with MPI.
 bool built_with_mpi() noexcept;
+
+/// The job's ranks compute one run together (`mpirun -np K shake hydro`: main says so
+/// before the run) rather than one run each (sweeps).
+void divide_the_run() noexcept;
+
+/// The ranks of this job as the processes of a decomposed continuum grid of counts (nx, ny)
+/// columns of nz points (shaken/mpi/exchange.hpp, MPI_Dims_create's process grid) when they
+/// compute one run together (divide_the_run); null otherwise, and in a job of one rank.
+/// InvalidParameter if the grid is too narrow for the ranks.
+std::shared_ptr<shaken::hydro::Exchange> grid_exchange(std::array<int, 2> counts, int nz);
+
+/// InvalidParameter (naming the ranks and the process grid) unless the job's ranks can
+/// divide a grid of counts (nx, ny) columns among them (grid_exchange's rule).
+void check_divisible(std::array<int, 2> counts);
 
 /// Every rank waits here until all have arrived (sleeping, not spinning); nothing alone.
 void rank_barrier();

@@ -28,6 +28,7 @@
 #include "cycle_driver.hpp"
 #include "fields.hpp"
 #include "output.hpp"
+#include "ranks.hpp"
 #include "resume.hpp"
 #include "runs.hpp"
 
@@ -106,7 +107,7 @@ class HydroRun {
         // r.m.s. series, "/3" the dominant lateral mode per sample, "/4" the step count at
         // the start of sampling and the diagnostic counters (so that a resumed run's
         // manifest equals an uninterrupted run's), "/5" the steps counted by their limit.
-        sink_{dir_, "hydro/" + std::to_string(GD) + "/" + o.scheme + "/5", nlohmann::json(o).dump()},
+        sink_{dir_, "hydro/" + std::to_string(GD) + "/" + o.scheme + "/5", nlohmann::json(o).dump(), writes_},
         solver_(p_), plate_grid_{solver_.grid().z0, solver_.grid().dz(), static_cast<std::size_t>(solver_.grid().nz())},
         lab_grid_{0.0, o.lab_dz,
                   static_cast<std::size_t>(std::floor((o.Lz + 2.0 * s_.amplitude) / o.lab_dz + 1e-9)) + 1},
@@ -114,19 +115,25 @@ class HydroRun {
 
   nlohmann::json run(bool show_progress) {
     start_or_resume();
+    decompose();
+    show_progress = show_progress && writes_;
     run_cycles(*this, cycles_done_,
                {"hydro " + case_name(s_.S, s_.Gamma), o_.protocol.transient + o_.protocol.sampled,
                 o_.checkpoint_seconds, !o_.resume.empty(), show_progress},
                sink_);
     nlohmann::json m = manifest();
-    m["summary"] = write_run_tables(dir_, profiles(), rec_, s_);
     m["wall_time_s"] = wall_seconds();
-    write_json(dir_ / "manifest.json", m);
-    std::error_code ec;
-    std::filesystem::remove(checkpoint_path(dir_), ec);
+    if (writes_) {
+      m["summary"] = write_run_tables(dir_, profiles(), rec_, s_);
+      write_json(dir_ / "manifest.json", m);
+      std::error_code ec;
+      std::filesystem::remove(checkpoint_path(dir_), ec);
+    }
     if (show_progress) report(m);
     return m;
   }
+  /// The decisions of run_cycles that every rank of a decomposed run takes together.
+  bool agree(bool b) { return solver_.agree(b); }
 
   // --- the hooks of run_cycles (cycle_driver.hpp)
   /// Cycle c: the samples that fall in it, then its end.
@@ -164,8 +171,10 @@ class HydroRun {
 
   void start_or_resume() {
     if (o_.resume.empty()) {
-      std::filesystem::create_directories(dir_);
-      write_json(dir_ / "run.json", nlohmann::json(o_));
+      if (writes_) {
+        std::filesystem::create_directories(dir_);
+        write_json(dir_ / "run.json", nlohmann::json(o_));
+      }
       return;
     }
     const auto ck = shaken::io::read_checkpoint(checkpoint_path(dir_), sink_.kind, sink_.fingerprint);
@@ -180,6 +189,19 @@ class HydroRun {
     shaken::io::copy_hydro_counters(dg, solver_.engine().diagnostics());
   }
 
+  /// Under `mpirun -np K` (K > 1), the grid's columns divided over the ranks (ranks.hpp):
+  /// each computes its block, and the state is whole on every rank after each advance, so
+  /// that every rank runs the rest of this class alike; rank 0 alone writes (writes_).
+  void decompose() {
+    auto x = grid_exchange(shaken::hydro::horizontal_counts(solver_.grid()), solver_.grid().nz());
+    if (!x) return;
+    if constexpr (requires { solver_.decompose(x); }) {
+      solver_.decompose(std::move(x));
+      decomposed_ = true;
+    } else
+      throw shaken::InvalidParameter("mpirun -np", std::to_string(ranks().size),
+                                     "1 for this scheme (its grid is not divided over ranks)");
+  }
   /// The checkpoint payload, in order, through io::Save (Self const: this run, `st` its
   /// solver's state, `wall` its wall time so far, `dg` its diagnostics) or io::Load (into them).
   template <class Self, class Io, class State, class Wall, class Diagnostics>
@@ -237,7 +259,7 @@ class HydroRun {
                                     spread.rms_layer,       static_cast<double>(mode.kx),
                                     static_cast<double>(mode.ky), mode.share};
       for (int c = 0; c < n_series; ++c) lateral_[c].push_back(row[c]);
-      if (o_.fields_every > 0 && j % static_cast<std::size_t>(o_.fields_every) == 0) write_fields(j);
+      if (writes_ && o_.fields_every > 0 && j % static_cast<std::size_t>(o_.fields_every) == 0) write_fields(j);
     }
     rec_.add_field(j, "T", T_lab, n_lab);
   }
@@ -303,7 +325,9 @@ class HydroRun {
                    {"negative_T_steps", dg.negative_T.count},
                    {"density_floor_hits", dg.density_floor.count}};
     m["step_limits"] = step_limits_of(dg.step_limits);
-    if constexpr (GD > 1) m["horizontal_rms_nu"] = write_horizontal_rms();
+    if (decomposed_) m["ranks"] = ranks().size;  // the grid divided over them
+    if constexpr (GD > 1)
+      if (writes_) m["horizontal_rms_nu"] = write_horizontal_rms();
     return m;
   }
   /// Every step of the run by the bound that set its Δt: counts and shares.
@@ -358,6 +382,7 @@ class HydroRun {
   }
 
   const Clock::time_point wall_start_ = Clock::now();
+  const bool writes_ = ranks().leader();  ///< rank 0 writes the files (every rank computes them)
   const HydroOptions o_;
   const shaken::Shaking s_;
   const typename Solver::ParamsType p_;
@@ -371,6 +396,7 @@ class HydroRun {
   double wall_before_ = 0.0;
   std::uint64_t steps_at_sampling_ = 0;
   std::size_t next_sample_ = 0;  // the next sample to take
+  bool decomposed_ = false;      // the grid divided over the ranks (decompose)
   std::array<std::vector<double>, n_series> lateral_;
 };
 

@@ -10,6 +10,7 @@
 // checkpoint written; 1 anything else, which is a bug or a fault of the run itself.
 // Under mpirun (ranks.hpp) `sweep` and `reproduce` spread their points over the ranks; rank
 // 0 prints, and the job ends with rank 0's status.
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -54,6 +55,24 @@ void refuse_ranks(const char* command) {
                                        "spread their points over the ranks)");
 }
 
+/// Under mpirun a continuum run is decomposed over the ranks (HydroRun): on a 2-D or 3-D grid
+/// of scheme R.
+void refuse_undecomposable(const shake::HydroOptions& o) {
+  if (!shake::ranks().distributed()) return;
+  const std::string np = std::to_string(shake::ranks().size);
+  if (o.grid_dim == 1)
+    throw shaken::InvalidParameter("mpirun -np", np,
+                                   "1 for shake hydro --grid-dim 1 (a column is not divided; "
+                                   "mpirun -np K shake hydro divides a 2-D or 3-D grid)");
+  if (o.scheme != "R")
+    throw shaken::InvalidParameter("mpirun -np", np,
+                                   "1 for shake hydro --scheme M (only scheme R's grid is divided over ranks "
+                                   "so far)");
+  // the solver's horizontal counts (hydro::Solver)
+  const auto count = [](double L, double d) { return static_cast<int>(std::llround(L / d)); };
+  shake::check_divisible({count(o.Lx, o.dx), o.grid_dim == 3 ? count(o.Ly, o.dx) : 1});
+}
+
 /// Under mpirun each rank runs one point at a time: more at once means more ranks.
 void refuse_jobs(const CLI::App* cmd) {
   if (shake::ranks().distributed() && cmd->count("--jobs") > 0)
@@ -70,10 +89,12 @@ int run(shake::CommandLine& cl) {
     prepare_point(cl.md, o, "md");
     shake::run_md(cl.md);
   } else if (*cl.hy_cmd) {
-    refuse_ranks("hydro");
     const shake::HydroOptions o = shake::resolve_hydro_options(cl.hy);
     shake::check_limits(o);
-    prepare_point(cl.hy, o, "hydro");
+    refuse_undecomposable(o);
+    prepare_point(cl.hy, o, "hydro");  // on every rank (each sees the folder as it was)
+    shake::rank_barrier();             // before rank 0 writes into it
+    shake::divide_the_run();           // under mpirun: one run, its grid over the ranks
     shake::run_hydro(cl.hy);
   } else if (*cl.sw_cmd) {
     refuse_jobs(cl.sw_cmd);

@@ -17,6 +17,7 @@
 #include <concepts>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -29,6 +30,7 @@
 #include "shaken/hydro/grid.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
+#include "shaken/hydro/partition.hpp"
 #include "shaken/hydro/plate_frame.hpp"
 #include "shaken/hydro/muscl.hpp"
 #include "shaken/hydro/reference.hpp"
@@ -93,18 +95,43 @@ class Solver {
     if (t < time())
       throw InvalidParameter("t", t, "[time() = " + InvalidParameter::format(time()) + ", inf)");
     const auto g = [this](double tt) { return effective_gravity(tt); };
+    bool reached = true;
     while (engine_.state().time < t) {
       engine_.step(t, g);
       watch_progress();
-      if (stop()) return engine_.state().time >= t;
+      if (agree(stop())) {
+        reached = engine_.state().time >= t;
+        break;
+      }
     }
-    return true;
+    gather();
+    return reached;
   }
   /// One untruncated step.
   void step() {
     engine_.step(std::numeric_limits<double>::infinity(),
                  [this](double tt) { return effective_gravity(tt); });
     watch_progress();
+    gather();
+  }
+
+  // ------------------------------------------------------------ decomposition
+  /// Spread the columns over the processes of x (hydro/partition.hpp; shaken/mpi/exchange.hpp
+  /// for MPI): from here on this process computes the columns of x->block() alone, and
+  /// every process must make the same calls in the same order. The results are those of
+  /// the undecomposed solver bit for bit; after every advance_to and step the state is
+  /// whole on every process (outputs, checkpoints). Call it on a whole state: after
+  /// construction or restore(), the same on every process.
+  void decompose(std::shared_ptr<Exchange> x)
+    requires requires(Engine& e) { e.decompose(x); }
+  {
+    engine_.decompose(std::move(x));
+  }
+  /// A decision every process of a decomposed run takes together: true on every process if
+  /// `b` is true on any (collective); b itself when undecomposed.
+  bool agree(bool b) {
+    if constexpr (requires { engine_.exchange(); }) return engine_.exchange().any(b);
+    else return b;
   }
   /// Output hook: advance to each requested time in turn (ascending) and call f(*this).
   template <class F>
@@ -237,7 +264,15 @@ class Solver {
   void watch_progress() {
     const StallRule& rule = prm_.stall;
     if (rule.window == 0 || engine_.state().steps % rule.window != 0) return;
-    if (watch_.stalled(time(), rule)) [[unlikely]] throw_stalled();
+    if (agree(watch_.stalled(time(), rule))) [[unlikely]] throw_stalled();
+  }
+  /// The state fields whole on every process of a decomposed run.
+  void gather() {
+    if constexpr (requires { engine_.exchange(); }) {
+      std::array<double*, GridDim + 2> f;
+      for (int i = 0; i < GridDim + 2; ++i) f[i] = engine_.state().fields[i].data();
+      engine_.exchange().share_columns(f, static_cast<std::size_t>(engine_.grid().nz()));
+    }
   }
   [[noreturn, gnu::cold, gnu::noinline]] void throw_stalled() const {
     const auto& d = engine_.diagnostics();

@@ -19,11 +19,17 @@
 //      source -p∇·u + τ:∇u - γ; time-step reductions.
 //   B: divergences of τ and q, ∇p, advection; forward-Euler update into the second buffer;
 //      the density dissipation, column by column.
+//
+// Decomposed (decompose(), hydro/partition.hpp): every loop runs over this process's
+// columns (mine_), the ghost columns are exchanged before the three stages that read
+// other columns (the smoothing, pass A, pass B), and every sum over columns is formed from
+// shared per-column values in global column order.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -37,6 +43,7 @@
 #include "shaken/hydro/kernels/low_density.hpp"
 #include "shaken/hydro/kernels/stress.hpp"
 #include "shaken/hydro/model.hpp"
+#include "shaken/hydro/partition.hpp"
 #include "shaken/hydro/params.hpp"
 #include "shaken/hydro/simd.hpp"
 #include "shaken/hydro/step.hpp"
@@ -81,18 +88,28 @@ class ReferenceEngine {
   /// Mean column mass (trapezoidal rule in z, nodes on the walls).
   double column_mass() const { return column_integral(st_.fields[Fi::n].data()); }
 
+  /// From now on compute only the columns of x's block, with x for the ghost columns and
+  /// the reductions (partition.hpp). The state must be whole (the same on every process).
+  void decompose(std::shared_ptr<Exchange> x) {
+    if (x->counts() != horizontal_counts(grid_) || x->nz() != grid_.nz())
+      throw InvalidParameter("decomposition", "a grid of other dimensions", "this solver's grid");
+    comm_ = std::move(x);
+    mine_ = columns_around(comm_->counts(), comm_->block(), 0);
+    near_ = columns_around(comm_->counts(), comm_->block(), 1);
+  }
+  Exchange& exchange() const noexcept { return *comm_; }
+
   /// Horizontally averaged Π_zz = p - τ_zz at the plate and the ceiling, from the
   /// current state (boundary conditions applied).
   WallStress wall_stress() const {
-    WallStress w;
     const int nz = grid_.nz();
-    for (const auto& c : cols_) {
-      w.plate += node_stress<kBottom>(c, 0);
-      w.ceiling += node_stress<kTop>(c, nz - 1);
+    for (std::size_t c : mine_) {
+      walls_[2 * c] = node_stress<kBottom>(cols_[c], 0);
+      walls_[2 * c + 1] = node_stress<kTop>(cols_[c], nz - 1);
     }
-    w.plate /= static_cast<double>(cols_.size());
-    w.ceiling /= static_cast<double>(cols_.size());
-    return w;
+    const auto [plate, ceiling] = sum_walls();
+    const double nc = static_cast<double>(cols_.size());
+    return {plate / nc, ceiling / nc};
   }
 
   /// Column momentum P = <∫ n u_z dz> (trapezoid, mean over columns), plate frame.
@@ -124,7 +141,8 @@ class ReferenceEngine {
       entry += Pn - P;
       P = Pn;
     };
-    // 1. low-density smoothing of u and T
+    // 1. low-density smoothing of u and T (the ghost columns of the state first)
+    halo({Fi::n, Fi::T}, {}, 1);
     if (rc.smoothing) smooth_low_density();
     // 2. temperature positivity (the smoothing has counted T < 0 per column)
     const bool negative = clip_temperature(rc.smoothing);
@@ -139,10 +157,14 @@ class ReferenceEngine {
     // 4. boundary conditions
     apply_bc();
     if (budget) book(mb.renormalisation, st_.fields);
-    // 5. closures, fluxes (pass A) and the time step
+    // 5. closures, fluxes (pass A) and the time step; pass B reads pass A's arrays and n
+    //    in the ghost columns
+    halo({Fi::u0, Fi::T}, {}, 1);
     Reductions red = pass_a();
     check_finite(red);
     const auto [dt_used, land] = next_step(red, t_stop);
+    halo({Fi::n, Fi::n}, {}, Exchange::max_depth);  // the horizontal dissipation's reach
+    halo({0, -1}, pass_a_arrays(), 1);
     const double walls = accumulate_stress(dt_used);
     // tendencies and the Euler update (pass B); for the budget in three sweeps (the
     // dissipations read only the old state, so the result is the same)
@@ -213,6 +235,8 @@ class ReferenceEngine {
   double smoothing_to_walls() const {
     double w = 0.0;
     if (prm_.reference.smoothing && prm_.reference.momentum_conserving_smoothing) {
+      double* tw = to_walls_.data();
+      comm_->share_columns(std::span<double* const>(&tw, 1), 1);
       for (double x : to_walls_) w += x;
       w *= grid_.dz() / static_cast<double>(cols_.size());
     }
@@ -294,8 +318,9 @@ class ReferenceEngine {
                             double kappa2 = 0.0);
 
   // ------------------------------------------------------------ stabilisation
-  /// body(c) for every column c, the columns shared among the team (static shares; one
-  /// column: the caller alone). No column's result depends on which thread computes it.
+  /// body(c) for every column c of this process, the columns shared among the team (static
+  /// shares; one column: the caller alone). No column's result depends on which thread
+  /// computes it.
   template <class F>
   void for_columns(F&& body) const {
     for_columns_of_members([&](Team::Member&, std::ptrdiff_t c) { body(c); });
@@ -303,11 +328,58 @@ class ReferenceEngine {
   /// The same with the member that takes column c (for per-thread partial results).
   template <class F>
   void for_columns_of_members(F&& body) const {
-    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(mine_.size());
     team_.run(nc > 1, [&](Team::Member& m) {
       const Share s = m.share(nc);
-      for (std::ptrdiff_t c = s.begin; c < s.end; ++c) body(m, c);
+      for (std::ptrdiff_t j = s.begin; j < s.end; ++j)
+        body(m, static_cast<std::ptrdiff_t>(mine_[static_cast<std::size_t>(j)]));
     });
+  }
+
+  // ------------------------------------------------------------ decomposition
+  /// The ghost columns, `depth` deep, of the state fields `fields` (a field index range
+  /// [first, last]) and of `more` arrays (Exchange::halo). Empty arrays (a switched-off
+  /// term's) are left out.
+  void halo(std::pair<int, int> fields, std::span<Array* const> more, int depth) {
+    std::array<double*, nf + ntau + 2 * D + 2> a{};
+    std::size_t k = 0;
+    for (int f = fields.first; f <= fields.second; ++f) a[k++] = st_.fields[f].data();
+    for (Array* x : more)
+      if (!x->empty()) a[k++] = x->data();
+    comm_->halo(std::span<double* const>(a.data(), k), depth);
+  }
+  /// What pass B reads of pass A in other columns: τ, q, p and λ_h.
+  std::span<Array* const> pass_a_arrays() {
+    std::size_t k = 0;
+    for (auto& t : tau_) pass_a_arrays_[k++] = &t;
+    for (auto& q : q_) pass_a_arrays_[k++] = &q;
+    pass_a_arrays_[k++] = &p_;
+    pass_a_arrays_[k++] = &lamh_;
+    return {pass_a_arrays_.data(), k};
+  }
+  /// Every field of the state whole on every process (after a fault, for its message).
+  void gather_fields() {
+    std::array<double*, nf> a{};
+    for (int f = 0; f < nf; ++f) a[f] = st_.fields[f].data();
+    comm_->share_columns(a, static_cast<std::size_t>(grid_.nz()));
+  }
+  /// A count and a lowest cell index summed and minimised over the processes.
+  std::pair<std::uint64_t, std::size_t> over_processes(std::pair<std::uint64_t, std::size_t> x) const {
+    std::uint64_t h = x.first, f = x.second;
+    comm_->sum(std::span<std::uint64_t>(&h, 1));
+    comm_->min(std::span<std::uint64_t>(&f, 1));
+    return {h, static_cast<std::size_t>(f)};
+  }
+  /// Σ over all columns, in column order, of walls_ (plate, ceiling) after sharing it.
+  std::pair<double, double> sum_walls() const {
+    double* w = walls_.data();
+    comm_->share_columns(std::span<double* const>(&w, 1), 2);
+    double pl = 0.0, ce = 0.0;
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      pl += walls_[2 * c];
+      ce += walls_[2 * c + 1];
+    }
+    return {pl, ce};
   }
 
   /// The §4.4 smoothing weight s = exp(-rate n) over an array (batches on the SIMD path,
@@ -324,8 +396,10 @@ class ReferenceEngine {
   std::pair<std::uint64_t, std::size_t> clamp_below(double* x, double bound, double value) const;
   bool clip_temperature(bool counted);
   double column_integral(const double* x) const;
-  /// dz × the mean of per-column sums, added in column order.
-  double mean_of_columns(const double* sums) const {
+  /// dz × the mean of per-column sums, added in column order (the sums of this process's
+  /// columns given, those of the others' shared first).
+  double mean_of_columns(double* sums) const {
+    comm_->share_columns(std::span<double* const>(&sums, 1), 1);
     double total = 0.0;
     for (std::size_t c = 0; c < cols_.size(); ++c) total += sums[c];
     return total * grid_.dz() / static_cast<double>(cols_.size());
@@ -351,7 +425,7 @@ class ReferenceEngine {
   std::array<Array, nf> next_;
   Array p_, src_, tmp1_, s_, a_;
   std::array<Array, D> su_;       // the flux-form smoothing's horizontal passes (D > 1)
-  std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
+  mutable std::vector<double> to_walls_;  // per column: n u_z the smoothing gave the walls (Σ over nodes)
   std::vector<std::uint32_t> negative_;  // per column: T < 0 nodes after the smoothing
   std::array<Array, ntau> tau_;
   std::array<Array, D> q_;
@@ -368,6 +442,12 @@ class ReferenceEngine {
   /// the threads over columns (Params::threads; core/team.hpp: barriers that sleep)
   mutable Team team_{1};
   std::vector<double> scratch_;  ///< 2 nz per thread, for the smoothing's column filters
+  /// the processes of a decomposed run (Alone: this one), this process's columns and those
+  /// within one of them (where the smoothing needs its weights), ascending
+  std::shared_ptr<Exchange> comm_;
+  std::vector<std::size_t> mine_, near_;
+  mutable std::vector<double> walls_;  ///< per column: Π_zz at the plate and the ceiling
+  std::array<Array*, ntau + D + 2> pass_a_arrays_{};
 };
 
 }  // namespace detail

@@ -40,6 +40,8 @@ void SHAKEN_REF::init(const P& prm, const Grid<D>& g) {
   for (auto& u : su_) u.assign(prm.reference.momentum_conserving_smoothing && D > 1 ? N : 0, 0.0);
   to_walls_.assign(cols_.size(), 0.0);
   negative_.assign(cols_.size(), 0);
+  walls_.assign(2 * cols_.size(), 0.0);
+  decompose(std::make_shared<Alone>(horizontal_counts(g), g.nz()));
   for (int a = 0; a < D; ++a) c2h_[a] = 0.5 / g.spacing[a];
   hmin_ = *std::min_element(g.spacing.begin(), g.spacing.end());
   cv_ = Model::cv(prm.model);
@@ -143,6 +145,14 @@ auto SHAKEN_REF::pass_a() -> Reductions {
   });
   Reductions total;
   for (const auto& p : part) total.combine(p);
+  // over the processes: the maxima, and whether anything was not finite anywhere
+  double r[4] = {total.diff, total.cool, total.umax,
+                 std::isfinite(total.probe) && std::isfinite(total.diff) ? 0.0 : 1.0};
+  comm_->max(r);
+  total.diff = r[0];
+  total.cool = r[1];
+  total.umax = r[2];
+  total.probe = r[3] > 0.0 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
   return total;
 }
 
@@ -345,11 +355,12 @@ SHAKEN_REF_TEMPLATE
 double SHAKEN_REF::accumulate_stress(double dt) {
   // Π_zz = p - τ_zz at the wall nodes, from pass A's arrays (state at the step start)
   const std::size_t top = static_cast<std::size_t>(grid_.nz() - 1);
-  double pl = 0.0, ce = 0.0;
-  for (const auto& c : cols_) {
-    pl += p_[c.base] - tau_[vz][c.base];
-    ce += p_[c.base + top] - tau_[vz][c.base + top];
+  for (std::size_t c : mine_) {
+    const std::size_t b = cols_[c].base;
+    walls_[2 * c] = p_[b] - tau_[vz][b];
+    walls_[2 * c + 1] = p_[b + top] - tau_[vz][b + top];
   }
+  const auto [pl, ce] = sum_walls();
   const double nc = static_cast<double>(cols_.size());
   st_.plate_stress_integral += dt * pl / nc;
   st_.ceiling_stress_integral += dt * ce / nc;

@@ -21,17 +21,17 @@ namespace shaken::hydro::detail {
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::smooth_low_density() {
   const int nz = grid_.nz();
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
-  const std::size_t N = grid_.size();
-  constexpr std::size_t block = 64 * simd::width<Width>;  // keeps the batch boundaries global
-  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>((N + block - 1) / block);
+  const std::size_t m = static_cast<std::size_t>(nz);
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(mine_.size());
   constexpr double third = 1.0 / 3.0;
   const double* s = s_.data();
   const bool conservative = prm_.reference.momentum_conserving_smoothing;
   team_.run(nc > 1, [&](Team::Member& team) {
-    team.for_each(nb, [&](std::ptrdiff_t j) {
-      const std::size_t b = static_cast<std::size_t>(j) * block;
-      const std::size_t m = std::min(block, N - b);
+    // the weights column by column (the same batches whichever process computes a
+    // column), in this process's columns and those next to them, whose a_i the flux form
+    // reads
+    team.for_each(static_cast<std::ptrdiff_t>(near_.size()), [&](std::ptrdiff_t j) {
+      const std::size_t b = cols_[near_[static_cast<std::size_t>(j)]].base;
       const double* n = st_.fields[Fi::n].data() + b;
       smoothing_weights(n, s_.data() + b, m);
       if (conservative)  // the flux form's a_i = n_i s_i / 3
@@ -48,8 +48,8 @@ void SHAKEN_REF::smooth_low_density() {
     for (int f = conservative ? Fi::T : Fi::u0; f <= Fi::T; ++f) {
       const double* x = st_.fields[f].data();
       double* o = tmp1_.data();
-      team.for_each_nowait(nc, [&](std::ptrdiff_t c) {
-        const std::size_t cc = static_cast<std::size_t>(c), b = cols_[cc].base;
+      team.for_each_nowait(nc, [&](std::ptrdiff_t j) {
+        const std::size_t cc = mine_[static_cast<std::size_t>(j)], b = cols_[cc].base;
         filter_column(cols_, cc, nz, x, third, third, third, h, bar);
         std::uint32_t neg = 0;
         for (int k = 0; k < nz; ++k) {
@@ -89,7 +89,7 @@ void SHAKEN_REF::smooth_low_density() {
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::smooth_u_flux_form(Team::Member& team, double* F) {
   const int nz = grid_.nz();
-  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(cols_.size());
+  const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(mine_.size());
   const double* n = st_.fields[Fi::n].data();
   const double* a = a_.data();
   const auto along_z = [&](std::size_t c, int f, double* x) {
@@ -103,9 +103,16 @@ void SHAKEN_REF::smooth_u_flux_form(Team::Member& team, double* F) {
     // axis a reads the fields and writes su_ for even a, the other way round for odd a (no
     // swap: smooth_low_density swaps after its run when D - 1 is odd)
     for (int axis = 0; axis < D - 1; ++axis) {
-      if (axis > 0) team.barrier();  // the previous sweep complete in every column
-      team.for_each_nowait(nc, [&](std::ptrdiff_t c) {
-        const std::size_t cc = static_cast<std::size_t>(c);
+      if (axis > 0) {  // the previous sweep complete in every column, and in the ghosts
+        team.barrier();
+        team.single([&] {
+          std::array<Array*, D> x;
+          for (int f = 0; f < D; ++f) x[f] = axis % 2 == 0 ? &st_.fields[Fi::u0 + f] : &su_[f];
+          halo({0, -1}, x, 1);
+        });
+      }
+      team.for_each_nowait(nc, [&](std::ptrdiff_t j) {
+        const std::size_t cc = mine_[static_cast<std::size_t>(j)];
         const Column<D>& col = cols_[cc];
         const std::size_t b = col.base, bp = col.plus[axis], bm = col.minus[axis];
         std::array<const double*, D> x0, xp, xm;
@@ -153,7 +160,7 @@ std::pair<std::uint64_t, std::size_t> SHAKEN_REF::clamp_below(double* x, double 
   });
   std::pair<std::uint64_t, std::size_t> total{0, N};
   for (const auto& [h, f] : part) total = {total.first + h, std::min(total.second, f)};
-  return total;
+  return over_processes(total);
 }
 
 /// T < 0 set to the clip value; `counted`: the smoothing has counted the T < 0 nodes of
@@ -166,7 +173,7 @@ bool SHAKEN_REF::clip_temperature(bool counted) {
   std::size_t first = grid_.size();
   if (counted) {
     const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-    for (std::size_t c = 0; c < cols_.size(); ++c) {
+    for (std::size_t c : mine_) {
       if (negative_[c] == 0) continue;
       hits += negative_[c];
       for (std::size_t i = cols_[c].base; i < cols_[c].base + nz; ++i)
@@ -175,6 +182,7 @@ bool SHAKEN_REF::clip_temperature(bool counted) {
           T[i] = clip;
         }
     }
+    std::tie(hits, first) = over_processes(std::pair{hits, first});
   } else {
     std::tie(hits, first) = clamp_below(T, 0.0, clip);
   }
@@ -253,7 +261,7 @@ void SHAKEN_REF::emergency_smoothing() {
   for (int f = 0; f < nf; ++f) {
     const double* x = st_.fields[f].data();  // the old fields (before the update)
     double* y = next_[f].data();
-    for (std::size_t c = 0; c < cols_.size(); ++c) {
+    for (std::size_t c : mine_) {
       const std::size_t b = cols_[c].base;
       filter_column(cols_, c, nz, x, 0.01 / 1.02, 0.25, 0.25, h.data(), bar.data());
       for (int k = 0; k < nz; ++k) y[b + k] += bar[k] - x[b + k];
@@ -274,6 +282,7 @@ void SHAKEN_REF::apply_density_floor() {
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::check_finite(const Reductions& r) {
   if (std::isfinite(r.probe) && std::isfinite(r.diff)) return;
+  gather_fields();  // the same scan, and message, on every process
   const kernels::NonFinite bad = kernels::first_non_finite(st_.fields, grid_.size());
   if (!bad.found) return;
   kernels::record_non_finite(diag_, bad, st_.time);
@@ -289,7 +298,8 @@ void SHAKEN_REF::check_finite(const Reductions& r) {
 SHAKEN_REF_TEMPLATE
 void SHAKEN_REF::apply_bc() {
   const int nz = grid_.nz();
-  for (const auto& c : cols_) {
+  for (std::size_t j : mine_) {
+    const Column<D>& c = cols_[j];
     double* uz = st_.fields[Fi::uz].data() + c.base;
     uz[0] = 0.0;
     uz[nz - 1] = 0.0;

@@ -1,0 +1,127 @@
+#pragma once
+// The horizontal decomposition of a continuum grid over processes (docs/parallel.md,
+// "Decomposed continuum"), without any communication library.
+//
+// A decomposed run keeps every field on the global grid and its global linear index
+// (grid.hpp) in every process: each process computes only the columns of its block (a
+// range per horizontal axis, the vertical whole), and before each stage that reads other
+// columns it asks the Exchange for the ghost columns around its block, one or two deep
+// (max_depth: the widest horizontal stencil, the fourth-difference dissipation of n, reads
+// two columns on either side), corners included. Sums over columns are formed from per-column values shared
+// with every process and added in global column order, so that the result is the same bit
+// for bit for every process grid and thread count; maxima and integer counts are reduced
+// in any order (they are exact). Storage is therefore that of the whole grid in every
+// process: the decomposition divides the work, not the memory.
+//
+// Exchange is the interface the engines call; Alone (one process) implements it with no
+// communication, and shaken/mpi/exchange.hpp with MPI. It is an interface rather than a
+// template parameter so that a decomposed solver is the same type (the same compiled
+// code) as a single-process one: an engine is instantiated once per dimension and scheme,
+// and its calls into Exchange are a few per step, not per cell.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shaken/core/team.hpp"
+
+namespace shaken::hydro {
+
+/// A block of columns: [begin[a], end[a]) along horizontal axis a (axis 1 is [0, 1) on a
+/// 2-D grid, both on a column).
+struct Block {
+  std::array<int, 2> begin{0, 0}, end{1, 1};
+  int extent(int a) const noexcept { return end[a] - begin[a]; }
+  friend bool operator==(const Block&, const Block&) = default;
+};
+
+/// The horizontal point counts of a grid as (nx, ny): (1, 1) for a column, (nx, 1) in 2-D.
+template <class G>
+std::array<int, 2> horizontal_counts(const G& g) noexcept {
+  std::array<int, 2> n{1, 1};
+  for (int a = 0; a < G::dim - 1; ++a) n[a] = g.count[a];
+  return n;
+}
+
+/// The block of the process at `coords` in a process grid of `dims` over `counts`
+/// columns: the contiguous shares of core/team.hpp's static_share along each axis.
+inline Block block_of(std::array<int, 2> counts, std::array<int, 2> dims,
+                      std::array<int, 2> coords) noexcept {
+  Block b;
+  for (int a = 0; a < 2; ++a) {
+    const Share s = static_share(counts[a], coords[a], dims[a]);
+    b.begin[a] = static_cast<int>(s.begin);
+    b.end[a] = static_cast<int>(s.end);
+  }
+  return b;
+}
+
+/// The global column indices (x ny + y) of the columns within `ring` of block b
+/// (periodically wrapped, corners included), ascending and without repeats; ring 0: the
+/// block itself.
+inline std::vector<std::size_t> columns_around(std::array<int, 2> counts, const Block& b, int ring) {
+  std::vector<std::size_t> out;
+  const auto span_of = [&](int a) {
+    std::vector<int> v;
+    const bool all = b.extent(a) + 2 * ring >= counts[a];
+    for (int i = all ? 0 : b.begin[a] - ring; i < (all ? counts[a] : b.end[a] + ring); ++i)
+      v.push_back((i % counts[a] + counts[a]) % counts[a]);
+    return v;
+  };
+  for (int x : span_of(0))
+    for (int y : span_of(1))
+      out.push_back(static_cast<std::size_t>(x) * static_cast<std::size_t>(counts[1]) +
+                    static_cast<std::size_t>(y));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// What a decomposed engine needs from the processes it runs on. Every call is collective:
+/// every process of the run makes the same calls in the same order.
+class Exchange {
+ public:
+  virtual ~Exchange() = default;
+  /// The horizontal point counts (nx, ny) and vertical points per column of the grid.
+  virtual std::array<int, 2> counts() const noexcept = 0;
+  virtual int nz() const noexcept = 0;
+  /// The columns this process computes.
+  virtual Block block() const noexcept = 0;
+  /// Fills the ghost columns of each array (on the global grid, nz values per column) from
+  /// the processes that own them: every column within `depth` (1 or max_depth) of the
+  /// block along x and y, corners included.
+  virtual void halo(std::span<double* const> arrays, int depth) = 0;
+  static constexpr int max_depth = 2;
+  /// Per-column arrays (`per_column` values per column, global column order): every
+  /// process's owned entries copied to every process.
+  virtual void share_columns(std::span<double* const> arrays, std::size_t per_column) = 0;
+  /// Element-wise maximum, minimum and sum over the processes, in place (exact in any order).
+  virtual void max(std::span<double> x) = 0;
+  virtual void min(std::span<std::uint64_t> x) = 0;
+  virtual void sum(std::span<std::uint64_t> x) = 0;
+  /// True on every process if `b` is true on any (for decisions all must take together).
+  virtual bool any(bool b) = 0;
+};
+
+/// One process: the whole grid is its block, and there is nothing to exchange.
+class Alone final : public Exchange {
+ public:
+  Alone(std::array<int, 2> counts, int nz) noexcept : counts_(counts), nz_(nz) {}
+  std::array<int, 2> counts() const noexcept override { return counts_; }
+  int nz() const noexcept override { return nz_; }
+  Block block() const noexcept override { return {{0, 0}, counts_}; }
+  void halo(std::span<double* const>, int) override {}
+  void share_columns(std::span<double* const>, std::size_t) override {}
+  void max(std::span<double>) override {}
+  void min(std::span<std::uint64_t>) override {}
+  void sum(std::span<std::uint64_t>) override {}
+  bool any(bool b) override { return b; }
+
+ private:
+  std::array<int, 2> counts_;
+  int nz_;
+};
+
+}  // namespace shaken::hydro
