@@ -42,6 +42,10 @@ int launcher_size() {
 
 const Ranks& ranks() noexcept { return the_ranks; }
 void divide_the_run() noexcept { one_run = true; }
+bool writes_run_files() noexcept { return !one_run || the_ranks.leader(); }
+void end_together() {
+  if (one_run) rank_barrier();
+}
 
 #ifndef SHAKE_WITH_MPI
 

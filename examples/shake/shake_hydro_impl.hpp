@@ -382,7 +382,7 @@ class HydroRun {
   }
 
   const Clock::time_point wall_start_ = Clock::now();
-  const bool writes_ = ranks().leader();  ///< rank 0 writes the files (every rank computes them)
+  const bool writes_ = writes_run_files();  ///< a divided run: rank 0 writes (all compute them)
   const HydroOptions o_;
   const shaken::Shaking s_;
   const typename Solver::ParamsType p_;

@@ -147,15 +147,18 @@ int main(int argc, char** argv) {
     }
   } catch (const shake::Interrupted& e) {
     say(std::string("shake: ") + e.what(), true);
+    shake::end_together();
     return 130;
   } catch (const shaken::InvalidParameter& e) {  // the message starts with "shaken: "
     say(e.what(), true);
+    shake::end_together();
     return 2;
   } catch (const shaken::io::IoError& e) {
     say(e.what(), false);
     return 3;
   } catch (const shaken::Stalled& e) {  // the engines' watchdogs (core/stall.hpp)
     say(std::string("shake: stopped by the watchdog: ") + e.what(), false);
+    shake::end_together();
     return 5;
   } catch (const std::filesystem::filesystem_error& e) {  // a file problem all the same
     say(std::string("shake: ") + e.what(), false);

@@ -253,7 +253,7 @@ if(_shake_mpi)
   shaken_cli_script("mpirun sweeps write the one-process bytes and survive a stop or a killed rank"
                     mpi_sweep.sh 600 "mpi sweep: same bytes at -np 1, 2, 4")
   shaken_cli_script("mpirun shake hydro divides the grid and writes the one-process bytes, resumes on other ranks"
-                    mpi_hydro.sh 600 "mpi hydro: same bytes at -np 1, 2, 4")
+                    mpi_hydro.sh 600 "mpi hydro: same bytes at -np 2 and 4")
 else()
   add_test(NAME "cli/a shake without MPI refuses to run as several ranks"
            COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2

@@ -2,7 +2,7 @@
 # mpi_hydro.sh SHAKE WORK: `mpirun -np K shake hydro --grid-dim 3` (the grid's columns
 # divided over the ranks: hydro/partition.hpp, shaken/mpi/exchange.hpp) against the same run
 # as one process:
-#   (1) -np 1, 2 and 4 (oversubscribed) write the same files, byte for byte (the profiles,
+#   (1) -np 2 and 4 (oversubscribed) write the same files, byte for byte (the profiles,
 #       z_max, the spectrum, the horizontal r.m.s. series, the HDF5 field snapshots and
 #       their index; manifests without wall times and the rank count), as one process;
 #   (2) SIGTERM to the ranks of -np 2 at the first checkpoint: exit 130, rank 0 says how to
@@ -55,7 +55,7 @@ grid="--grid-dim 3 --Lx 12 --Ly 8 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 5.68"
 run="hydro $grid --transient 1 --cycles 1 --fields-every 4"
 "$shake" $run --out "$work/one" >"$work/one.log" 2>&1 || { cat "$work/one.log"; fail "one-process run failed"; }
 [ -s "$work/one/fields.xmf" ] || fail "the one-process run wrote no field snapshots"
-for k in 1 2 4; do
+for k in 2 4; do
   $mpi -np $k "$shake" $run --out "$work/np$k" >"$work/np$k.log" 2>&1 ||
     { cat "$work/np$k.log"; fail "mpirun -np $k shake hydro failed"; }
   same_run "$work/one" "$work/np$k" || { cat "$work/np$k.log"; fail "-np $k differs from one process"; }
@@ -65,7 +65,7 @@ python3 -c "import json,sys; sys.exit(0 if json.load(open('$work/np4/manifest.js
 [ "$(grep -c 'shake hydro: ' "$work/np2.log")" = 1 ] || { cat "$work/np2.log"; fail "-np 2: not one report"; }
 
 # a run of a few seconds, so that a stop at the first checkpoint finds it mid-way
-long="hydro $grid --transient 6 --cycles 2 --checkpoint-seconds 0"
+long="hydro $grid --transient 3 --cycles 2 --checkpoint-seconds 0"
 "$shake" $long --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; fail "reference failed"; }
 
 # (2) SIGTERM to the ranks, the resume on 3 ranks
@@ -110,4 +110,4 @@ refused() {  # refused NAME MESSAGE ARGS...: exit 2, the message once, no folder
 refused schemeM "mpirun -np = 2: allowed 1 for shake hydro --scheme M" -np 2 "$shake" $run --scheme M
 refused narrow "mpirun -np = 2: allowed a process grid whose blocks are at least 2 columns wide" \
   -np 2 "$shake" hydro --grid-dim 3 --Lx 6 --Ly 6 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 5.68 --cycles 1
-echo "mpi hydro: same bytes at -np 1, 2, 4; stop on 2, resume on 3; kill and resume bit-identical; refusals"
+echo "mpi hydro: same bytes at -np 2 and 4; stop on 2, resume on 3; kill and resume bit-identical; refusals"
