@@ -286,33 +286,48 @@ void SHAKEN_REF::vertical_dissipation(int fi, std::size_t base, double dt, doubl
   f[0] = 0.0;
   f[nz - 2] = 0.0;
   double* o = next_[fi].data() + base;
+  // every loop on batches of consecutive faces or nodes (then a scalar tail): the arrays
+  // are distinct, so each face and node is one expression of its neighbours
+  const auto d3 = [&]<class T>(int k) {  // X_{k+2} − 3X_{k+1} + 3X_k − X_{k−1}
+    return simd::load<T>(x + k + 2) - T(3.0) * simd::load<T>(x + k + 1) + T(3.0) * simd::load<T>(x + k) -
+           simd::load<T>(x + k - 1);
+  };
+  const auto lbar = [&]<class T>(int k) { return T(0.5) * (simd::load<T>(l + k) + simd::load<T>(l + k + 1)); };
+  const auto update = [&](double c) {
+    simd::for_batches<Width>(1, nz - 1, [&](int k, auto v) {
+      using T = decltype(v);
+      simd::store(o + k, simd::load<T>(o + k) - T(c) * (simd::load<T>(f + k) - simd::load<T>(f + k - 1)));
+    });
+  };
   if (kappa2 > 0.0) {
-    // The sensor s_k of nodes 1 ... nz-2, once per node, into f[k]; then each face flux
-    // overwrites f[k] after reading s_k = f[k] and s_{k+1} = f[k+1] (not yet overwritten).
-    // 2X_k is exact, so the sensor has the same value batched or scalar, fused or not.
+    // The sensor s_k of nodes 1 ... nz-2, once per node, into f[k] (2X_k is exact, so the
+    // sensor has the same value batched or scalar, fused or not); then each face flux
+    // overwrites f[k] after reading s_k = f[k] and s_{k+1} = f[k+1]: a batch of faces loads
+    // both before it stores, and the batches go up in k, so no s is read after its face
+    // has overwritten it.
     simd::for_batches<Width>(1, nz - 1, [&](int k, auto v) {
       using T = decltype(v);
       using std::abs;
-      const T xm = simd::load<T>(x + k - 1), x0 = simd::load<T>(x + k),
-              xp = simd::load<T>(x + k + 1);
+      const T xm = simd::load<T>(x + k - 1), x0 = simd::load<T>(x + k), xp = simd::load<T>(x + k + 1);
       const T den = xp + T(2.0) * x0 + xm, num = abs(xp - T(2.0) * x0 + xm);
       simd::store(f + k, simd::select(den > T(0.0), num / den, T(0.0)));
     });
-    int k = 1;
-    for (; k < nz - 2; ++k) {
-      const double e2 = kappa2 * std::max(f[k], f[k + 1]);
-      const double e4 = std::max(0.0, eps - e2);
-      f[k] = 0.5 * (l[k] + l[k + 1]) *
-             (e4 * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]) - e2 * (x[k + 1] - x[k]));
-    }
+    simd::for_batches<Width>(1, nz - 2, [&](int k, auto v) {
+      using T = decltype(v);
+      const T e2 = T(kappa2) * simd::vmax(simd::load<T>(f + k), simd::load<T>(f + k + 1));
+      const T e4 = simd::vmax(T(0.0), T(eps) - e2);
+      const T dx = simd::load<T>(x + k + 1) - simd::load<T>(x + k);
+      simd::store(f + k, lbar.template operator()<T>(k) * (e4 * d3.template operator()<T>(k) - e2 * dx));
+    });
     f[nz - 2] = 0.0;
-    const double c = dt / grid_.dz();
-    for (k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
+    update(dt / grid_.dz());
     return;
   }
   const double c = dt * eps / grid_.dz();
-  for (int k = 1; k < nz - 2; ++k)
-    f[k] = 0.5 * (l[k] + l[k + 1]) * (x[k + 2] - 3.0 * x[k + 1] + 3.0 * x[k] - x[k - 1]);
+  simd::for_batches<Width>(1, nz - 2, [&](int k, auto v) {
+    using T = decltype(v);
+    simd::store(f + k, lbar.template operator()<T>(k) * d3.template operator()<T>(k));
+  });
   if (walls) {
     // Ghost x_{-1} = x_1 - 2Δz x'_0 with the wall slope from the even nodes alone,
     // x'_0 = (-3x_0 + 4x_2 - x_4)/(4Δz): the odd-even mode looks constant to it, so for
@@ -330,7 +345,7 @@ void SHAKEN_REF::vertical_dissipation(int fi, std::size_t base, double dt, doubl
     o[0] -= 2.0 * c * f[0];
     o[nz - 1] += 2.0 * c * f[t];
   }
-  for (int k = 1; k < nz - 1; ++k) o[k] -= c * (f[k] - f[k - 1]);
+  update(c);
 }
 
 SHAKEN_REF_TEMPLATE
