@@ -49,10 +49,10 @@ class Advance {
     try {
       if (!step([this] { return grace_.expired(); }))
         throw Interrupted(Interrupted::MidCycle{},
-                          last_good_.write(sink_, sink_.dir, LastGood::continue_with(sink_.dir)));
+                          last_good_.write(sink_, sink_.dir, LastGood::continue_with(sink_.dir), sink_.writes));
     } catch (const shaken::Stalled& e) {
       throw shaken::Stalled(std::string(e.what()) + "; " +
-                            last_good_.write(sink_, sink_.dir, LastGood::replays(sink_.dir)));
+                            last_good_.write(sink_, sink_.dir, LastGood::replays(sink_.dir), sink_.writes));
     }
   }
 

@@ -42,9 +42,12 @@ int launcher_size() {
 
 const Ranks& ranks() noexcept { return the_ranks; }
 void divide_the_run() noexcept { one_run = true; }
+bool run_divided() noexcept { return one_run && the_ranks.distributed(); }
 bool writes_run_files() noexcept { return !one_run || the_ranks.leader(); }
-void end_together() {
-  if (one_run) rank_barrier();
+bool end_together() {
+  if (!run_divided()) return false;
+  rank_barrier();
+  return true;
 }
 
 #ifndef SHAKE_WITH_MPI

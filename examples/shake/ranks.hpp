@@ -61,13 +61,16 @@ bool built_with_mpi() noexcept;
 /// The job's ranks compute one run together (`mpirun -np K shake hydro`: main says so
 /// before the run) rather than one run each (sweeps).
 void divide_the_run() noexcept;
+/// Whether the job divides one run over its ranks (divide_the_run, in a job of several).
+bool run_divided() noexcept;
 /// Whether this process writes its run's files: in a divided run rank 0 alone does.
 bool writes_run_files() noexcept;
 /// In a divided run that ends on a decision every rank took together (a stop signal, the
 /// watchdog, a bad parameter), after rank 0 has said why: every rank waits for the others
 /// here, so that none leaves first and has mpirun stop rank 0 before it has written its
-/// checkpoint and its message. Nothing otherwise.
-void end_together();
+/// checkpoint and its message. Nothing otherwise. Returns whether it waited: the job has
+/// then agreed on its end, and may finalize MPI (RankSession::finish).
+bool end_together();
 
 /// The ranks of this job as the processes of a decomposed continuum grid of counts (nx, ny)
 /// columns of nz points (shaken/mpi/exchange.hpp, MPI_Dims_create's process grid) when they

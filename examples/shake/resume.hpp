@@ -46,6 +46,12 @@ struct Interrupted : std::runtime_error {
       : std::runtime_error("interrupted in the middle of a cycle; " + what) {}
 };
 
+/// A run that cannot continue: its engine's fault (a continuum run's non-finite field or
+/// runaway mass), found on every rank of a divided run at the same step.
+struct RunFault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 namespace detail {
 inline volatile std::sig_atomic_t stop_flag = 0;
 inline void on_signal(int) {
@@ -106,10 +112,12 @@ class LastGood {
   }
   /// Writes the kept state, if any, through `write(payload)`, and says what the folder
   /// holds and what a resume does (`resume` is appended to the text). With no checkpoint
-  /// at all it removes run.json, so that the folder takes a fresh run again. A failure to
-  /// write is said too, never thrown: the caller is reporting another cause.
+  /// at all it removes run.json (if this process writes the run's files, `writes`), so
+  /// that the folder takes a fresh run again. A failure to write is said too, never
+  /// thrown: the caller is reporting another cause.
   template <class Write>
-  std::string write(Write&& write, const std::filesystem::path& dir, const std::string& resume) {
+  std::string write(Write&& write, const std::filesystem::path& dir, const std::string& resume,
+                    bool writes = true) {
     std::string failed;
     if (!payload_.empty()) {
       try {
@@ -121,7 +129,7 @@ class LastGood {
     }
     if (on_disk_ < 0) {
       std::error_code ec;
-      std::filesystem::remove(dir / "run.json", ec);
+      if (writes) std::filesystem::remove(dir / "run.json", ec);
       return "no checkpoint was written (the run had not reached a cycle end at which one is taken)" + failed +
              "; " + dir.string() + " takes a fresh run";
     }

@@ -230,7 +230,7 @@ class HydroRun {
     // them (docs/hydro.md, known open problems): the odd-even pattern at the walls that
     // only the wall closure damps.
     const bool hint = o_.scheme == "R" && o_.dz < 0.25 && !o_.dissipation_at_walls;
-    throw std::runtime_error(
+    throw RunFault(
         std::string("continuum fault: ") + e.what() + " (last good checkpoint: " +
         (std::filesystem::exists(checkpoint_path(dir_)) ? checkpoint_path(dir_).string() : "none") + ")" +
         (hint ? "; scheme R on grids finer than dz = 0.25 needs --dissipation-at-walls 1 "

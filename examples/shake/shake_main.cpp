@@ -43,7 +43,10 @@ void prepare_point(Options& given, const Options& resolved, const char* method) 
     const shaken::Shaking s = resolved.shaking();
     given.out = (std::filesystem::path("out") / method / shake::case_name(s.S, s.Gamma)).string();
   }
-  shake::prepare_run_folder(given.resume.empty() ? given.out : given.resume, !given.resume.empty());
+  // one process prepares the folder (it checks, probes and cleans it): under mpirun rank 0,
+  // while the others wait at the barrier after this (a failure there ends the job)
+  if (shake::ranks().leader())
+    shake::prepare_run_folder(given.resume.empty() ? given.out : given.resume, !given.resume.empty());
 }
 
 /// One point runs in one process: several ranks would run it into the same folder.
@@ -92,8 +95,8 @@ int run(shake::CommandLine& cl) {
     const shake::HydroOptions o = shake::resolve_hydro_options(cl.hy);
     shake::check_limits(o);
     refuse_undecomposable(o);
-    prepare_point(cl.hy, o, "hydro");  // on every rank (each sees the folder as it was)
-    shake::rank_barrier();             // before rank 0 writes into it
+    prepare_point(cl.hy, o, "hydro");  // rank 0 prepares the folder
+    shake::rank_barrier();             // the others wait for it
     shake::divide_the_run();           // under mpirun: one run, its grid over the ranks
     shake::run_hydro(cl.hy);
   } else if (*cl.sw_cmd) {
@@ -147,19 +150,23 @@ int main(int argc, char** argv) {
     }
   } catch (const shake::Interrupted& e) {
     say(std::string("shake: ") + e.what(), true);
-    shake::end_together();
+    if (shake::end_together()) session->finish();  // every rank is here
     return 130;
   } catch (const shaken::InvalidParameter& e) {  // the message starts with "shaken: "
     say(e.what(), true);
-    shake::end_together();
+    if (shake::end_together()) session->finish();  // every rank is here
     return 2;
   } catch (const shaken::io::IoError& e) {
     say(e.what(), false);
     return 3;
   } catch (const shaken::Stalled& e) {  // the engines' watchdogs (core/stall.hpp)
-    say(std::string("shake: stopped by the watchdog: ") + e.what(), false);
-    shake::end_together();
+    say(std::string("shake: stopped by the watchdog: ") + e.what(), shake::run_divided());
+    if (shake::end_together()) session->finish();  // every rank is here
     return 5;
+  } catch (const shake::RunFault& e) {  // the same on every rank of a divided run
+    say(std::string("shake: error: ") + e.what(), shake::run_divided());
+    if (shake::end_together()) session->finish();  // every rank is here
+    return 1;
   } catch (const std::filesystem::filesystem_error& e) {  // a file problem all the same
     say(std::string("shake: ") + e.what(), false);
     return 3;

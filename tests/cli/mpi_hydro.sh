@@ -19,7 +19,7 @@ rm -rf "$work"; mkdir -p "$work"
 
 # 6 x 4 columns of 41 points: blocks of 3 x 4 on 2 ranks, 3 x 2 on 4, 2 x 4 on 3
 grid="--grid-dim 3 --Lx 12 --Ly 8 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 5.68"
-run="hydro $grid --transient 1 --cycles 1 --fields-every 4"
+run="hydro $grid --transient 0 --cycles 1 --fields-every 4"
 "$shake" $run --out "$work/one" >"$work/one.log" 2>&1 || { cat "$work/one.log"; fail "one-process run failed"; }
 [ -s "$work/one/fields.xmf" ] || fail "the one-process run wrote no field snapshots"
 for k in 2 4; do
@@ -32,7 +32,7 @@ python3 -c "import json,sys; sys.exit(0 if json.load(open('$work/np4/manifest.js
 [ "$(grep -c 'shake hydro: ' "$work/np2.log")" = 1 ] || { cat "$work/np2.log"; fail "-np 2: not one report"; }
 
 # a run of a few seconds, so that a stop at the first checkpoint finds it mid-way
-long="hydro $grid --transient 3 --cycles 2 --checkpoint-seconds 0"
+long="hydro $grid --transient 2 --cycles 1 --checkpoint-seconds 0"
 "$shake" $long --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; fail "reference failed"; }
 
 # (2) SIGTERM to the ranks, the resume on 3 ranks

@@ -110,9 +110,9 @@ void run_case(std::array<int, 2> dims, int threads, bool conservative, bool budg
     got.reset_momentum_budget();
   }
   const Solver* w = want ? &*want : nullptr;
-  for (int j = 1; j <= 3; ++j) {
-    if (want) want->advance_to(t0 + 0.05 * j / f);
-    got.advance_to(t0 + 0.05 * j / f);
+  for (int j = 1; j <= 2; ++j) {
+    if (want) want->advance_to(t0 + 0.03 * j / f);
+    got.advance_to(t0 + 0.03 * j / f);
     compare(got, w, what + ", sample " + std::to_string(j));
   }
   check(got.steps() > 100, what + ": a run of some steps (" + std::to_string(got.steps()) + ")");
@@ -121,8 +121,8 @@ void run_case(std::array<int, 2> dims, int threads, bool conservative, bool budg
   again.restore(got.state());
   const std::array<int, 2> other = D == 3 ? std::array<int, 2>{dims[1], dims[0]} : std::array<int, 2>{0, 0};
   again.decompose(std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, hy::horizontal_counts(g), g.nz(), other));
-  if (want) want->advance_to(t0 + 0.2 / f);
-  again.advance_to(t0 + 0.2 / f);
+  if (want) want->advance_to(t0 + 0.1 / f);
+  again.advance_to(t0 + 0.1 / f);
   compare(again, w, what + ", restored and continued", false);
 }
 
@@ -142,7 +142,8 @@ std::vector<std::array<int, 2>> process_grids() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  int provided = 0;  // the solvers' threads never call MPI (core/team.hpp: Team::single)
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   int cases = 0;

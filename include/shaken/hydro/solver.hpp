@@ -121,7 +121,11 @@ class Solver {
   /// every process must make the same calls in the same order. The results are those of
   /// the undecomposed solver bit for bit; after every advance_to and step the state is
   /// whole on every process (outputs, checkpoints). Call it on a whole state: after
-  /// construction or restore(), the same on every process.
+  /// construction or restore(), the same on every process. Collective from then on, so
+  /// called by every process alike: advance_to, step, agree, column_mass, wall_stress,
+  /// momentum and reset_momentum_budget. After an exception out of advance_to or step (a
+  /// fault, the watchdog: thrown on every process together) only the process's own columns
+  /// are current.
   void decompose(std::shared_ptr<Exchange> x)
     requires requires(Engine& e) { e.decompose(x); }
   {
@@ -195,10 +199,12 @@ class Solver {
     using Fi = FieldIndex<GridDim>;
     const std::size_t N = engine_.grid().size();
     std::vector<double> out(N);
-    for (std::size_t i = 0; i < N; ++i)
-      out[i] = field == Fi::n   ? engine_.n_at(i)
-               : field == Fi::T ? engine_.T_at(i)
-                                : engine_.u_at(i, field - Fi::u0);
+    const auto fill = [&](auto value) {
+      for (std::size_t i = 0; i < N; ++i) out[i] = value(i);
+    };
+    if (field == Fi::n) fill([this](std::size_t i) { return engine_.n_at(i); });
+    else if (field == Fi::T) fill([this](std::size_t i) { return engine_.T_at(i); });
+    else fill([this, a = field - Fi::u0](std::size_t i) { return engine_.u_at(i, a); });
     return out;
   }
 

@@ -14,12 +14,17 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "shaken/core/error.hpp"
@@ -51,6 +56,16 @@ class CartesianExchange final : public hydro::Exchange {
       columns_[r] = hydro::columns_around(counts_, blocks_[r], 0);
     }
     for (int a = 0; a < 2; ++a) MPI_Cart_shift(cart_, a, 1, &low_[a], &high_[a]);
+    // the slabs of every exchange, and its buffers at their largest (ReferenceEngine::step's
+    // 11 arrays at depth 2), so that no exchange allocates: one may run inside a thread
+    // team, which must not throw
+    std::size_t largest = 0;
+    for (int a = 0; a < 2; ++a)
+      for (int d = 1; d <= ghosts; ++d) {
+        slabs_[a][d - 1] = slabs(a, d);
+        largest = std::max(largest, slabs_[a][d - 1][0].size());
+      }
+    for (auto& buf : buffers_) buf.reserve(11 * largest * static_cast<std::size_t>(nz_));
   }
   ~CartesianExchange() override { MPI_Comm_free(&cart_); }
   CartesianExchange(const CartesianExchange&) = delete;
@@ -62,12 +77,20 @@ class CartesianExchange final : public hydro::Exchange {
   std::array<int, 2> dims() const noexcept { return dims_; }
 
   /// The process grid of `size` processes over counts (nx, ny) columns: dims as given, its
-  /// zeros filled by MPI_Dims_create (local, not collective); InvalidParameter if a block
-  /// would be narrower than `ghosts` along a divided axis.
+  /// zeros filled by MPI_Dims_create (local, not collective), or that grid transposed if
+  /// only the transpose divides the columns (none given); InvalidParameter if a block would
+  /// be narrower than `ghosts` along a divided axis.
   static std::array<int, 2> process_grid(int size, std::array<int, 2> counts, std::array<int, 2> dims = {0, 0}) {
+    const bool chosen = dims[0] == 0 && dims[1] == 0;
     for (int a = 0; a < 2; ++a)
       if (counts[a] == 1) dims[a] = 1;
     MPI_Dims_create(size, 2, dims.data());
+    const auto fits = [&](std::array<int, 2> d) {
+      for (int a = 0; a < 2; ++a)
+        if (d[a] > 1 && counts[a] / d[a] < ghosts) return false;
+      return true;
+    };
+    if (chosen && !fits(dims) && fits({dims[1], dims[0]})) std::swap(dims[0], dims[1]);
     for (int a = 0; a < 2; ++a)
       if (dims[a] > 1 && counts[a] / dims[a] < ghosts)
         throw InvalidParameter("mpirun -np", std::to_string(size),
@@ -95,33 +118,64 @@ class CartesianExchange final : public hydro::Exchange {
       offset[r] = static_cast<int>(total);
       total += n;
     }
+    if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))  // MPI's int counts
+      throw InvalidParameter("gathered values", std::to_string(total),
+                             "at most " + std::to_string(std::numeric_limits<int>::max()) + " per call");
     recv_.resize(total);
     // this process's part straight into its place in the gathered buffer
     double* mine = recv_.data() + offset[static_cast<std::size_t>(rank_)];
     copy_columns(arrays, columns_[static_cast<std::size_t>(rank_)], per_column, mine, true);
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, recv_.data(), count.data(), offset.data(),
-                   MPI_DOUBLE, cart_);
+    MPI_Request r;
+    MPI_Iallgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, recv_.data(), count.data(), offset.data(),
+                    MPI_DOUBLE, cart_, &r);
+    complete(&r, 1);
     for (std::size_t r = 0; r < size; ++r)
       if (static_cast<int>(r) != rank_)
         copy_columns(arrays, columns_[r], per_column, recv_.data() + offset[r], false);
   }
 
   void max(std::span<double> x) override {
-    MPI_Allreduce(MPI_IN_PLACE, x.data(), static_cast<int>(x.size()), MPI_DOUBLE, MPI_MAX, cart_);
+    reduce(x.data(), static_cast<int>(x.size()), MPI_DOUBLE, MPI_MAX);
   }
   void min(std::span<std::uint64_t> x) override {
-    MPI_Allreduce(MPI_IN_PLACE, x.data(), static_cast<int>(x.size()), MPI_UINT64_T, MPI_MIN, cart_);
+    reduce(x.data(), static_cast<int>(x.size()), MPI_UINT64_T, MPI_MIN);
   }
   void sum(std::span<std::uint64_t> x) override {
-    MPI_Allreduce(MPI_IN_PLACE, x.data(), static_cast<int>(x.size()), MPI_UINT64_T, MPI_SUM, cart_);
+    reduce(x.data(), static_cast<int>(x.size()), MPI_UINT64_T, MPI_SUM);
   }
   bool any(bool b) override {
     int v = b ? 1 : 0;
-    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, cart_);
+    reduce(&v, 1, MPI_INT, MPI_LOR);
     return v != 0;
   }
 
  private:
+  /// Waits for n requests: polls for 100 µs, then sleeps 20 µs between polls. A
+  /// blocking MPI wait spins on its core for as long as it waits, which on a shared or
+  /// oversubscribed host (a busy process beside, more ranks than cores) takes the core
+  /// from the rank being waited for, as spinning thread barriers did (docs/hydro.md,
+  /// "Threads"); a wait that sleeps gives it back. On idle cores most exchanges of a step
+  /// complete within the polls (bench/RESULTS.md: what the sleeps cost there).
+  static void complete(MPI_Request* r, int n) {
+    int done = 0;
+    const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(100);
+    do {
+      MPI_Testall(n, r, &done, MPI_STATUSES_IGNORE);
+      if (done) return;
+    } while (std::chrono::steady_clock::now() < spin_until);
+    for (;;) {
+      MPI_Testall(n, r, &done, MPI_STATUSES_IGNORE);
+      if (done) return;
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+  }
+  /// An all-reduce in place, waited for by complete().
+  void reduce(void* x, int n, MPI_Datatype type, MPI_Op op) {
+    MPI_Request r;
+    MPI_Iallreduce(MPI_IN_PLACE, x, n, type, op, cart_, &r);
+    complete(&r, 1);
+  }
+
   /// Packs (to_buffer) or unpacks the given columns of every array, array by array, each
   /// column's `per_column` values (at column × per_column) in turn.
   static void copy_columns(std::span<double* const> arrays, const std::vector<std::size_t>& cols,
@@ -151,19 +205,24 @@ class CartesianExchange final : public hydro::Exchange {
     return out;
   }
 
-  void halo_along(int a, std::span<double* const> arrays, int d) {
+  /// The columns of an exchange along axis a at depth d: sent from the low and high edges,
+  /// received into the ghosts below and above the block.
+  using Slabs = std::array<std::vector<std::size_t>, 4>;
+  enum { send_low, send_high, recv_low, recv_high };
+  Slabs slabs(int a, int d) const {
     const hydro::Block& b = block();
-    const std::size_t nz = static_cast<std::size_t>(nz_);
     const int pad = (a == 1 && dims_[0] > 1) ? d : 0;  // the x ghosts, with the y exchange
-    // sent: the low and high edges; received: the ghosts below and above the block
-    const std::vector<std::size_t> send_low = slab(a, b.begin[a], b.begin[a] + d, pad),
-                                   send_high = slab(a, b.end[a] - d, b.end[a], pad),
-                                   recv_low = slab(a, b.begin[a] - d, b.begin[a], pad),
-                                   recv_high = slab(a, b.end[a], b.end[a] + d, pad);
-    const std::size_t n = send_low.size() * nz * arrays.size();
+    return {slab(a, b.begin[a], b.begin[a] + d, pad), slab(a, b.end[a] - d, b.end[a], pad),
+            slab(a, b.begin[a] - d, b.begin[a], pad), slab(a, b.end[a], b.end[a] + d, pad)};
+  }
+
+  void halo_along(int a, std::span<double* const> arrays, int d) {
+    const std::size_t nz = static_cast<std::size_t>(nz_);
+    const Slabs& s = slabs_[a][d - 1];
+    const std::size_t n = s[send_low].size() * nz * arrays.size();
     for (auto& buf : buffers_) buf.resize(n);
-    copy_columns(arrays, send_low, nz, buffers_[0].data(), true);
-    copy_columns(arrays, send_high, nz, buffers_[1].data(), true);
+    copy_columns(arrays, s[send_low], nz, buffers_[0].data(), true);
+    copy_columns(arrays, s[send_high], nz, buffers_[1].data(), true);
     // tag 0: fills the receiver's high ghosts, tag 1: its low ghosts
     MPI_Request req[4];
     const int count = static_cast<int>(n);
@@ -171,9 +230,9 @@ class CartesianExchange final : public hydro::Exchange {
     MPI_Irecv(buffers_[3].data(), count, MPI_DOUBLE, high_[a], 0, cart_, &req[1]);
     MPI_Isend(buffers_[0].data(), count, MPI_DOUBLE, low_[a], 0, cart_, &req[2]);
     MPI_Isend(buffers_[1].data(), count, MPI_DOUBLE, high_[a], 1, cart_, &req[3]);
-    MPI_Waitall(4, req, MPI_STATUSES_IGNORE);
-    copy_columns(arrays, recv_low, nz, buffers_[2].data(), false);
-    copy_columns(arrays, recv_high, nz, buffers_[3].data(), false);
+    complete(req, 4);
+    copy_columns(arrays, s[recv_low], nz, buffers_[2].data(), false);
+    copy_columns(arrays, s[recv_high], nz, buffers_[3].data(), false);
   }
 
   std::array<int, 2> counts_;
@@ -184,6 +243,7 @@ class CartesianExchange final : public hydro::Exchange {
   std::array<int, 2> low_{}, high_{};
   std::vector<hydro::Block> blocks_;
   std::vector<std::vector<std::size_t>> columns_;  ///< every process's columns, ascending
+  std::array<std::array<Slabs, ghosts>, 2> slabs_;  ///< [axis][depth - 1]
   std::array<std::vector<double>, 4> buffers_;
   std::vector<double> recv_;
 };

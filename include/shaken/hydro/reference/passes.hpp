@@ -145,14 +145,18 @@ auto SHAKEN_REF::pass_a() -> Reductions {
   });
   Reductions total;
   for (const auto& p : part) total.combine(p);
-  // over the processes: the maxima, and whether anything was not finite anywhere
-  double r[4] = {total.diff, total.cool, total.umax,
-                 std::isfinite(total.probe) && std::isfinite(total.diff) ? 0.0 : 1.0};
+  // over the processes: the maxima, and whether anything was not finite anywhere (then
+  // every maximum is NaN on every process: a maximum with a NaN depends on the order)
+  const bool finite = std::isfinite(total.probe) && std::isfinite(total.diff) &&
+                      std::isfinite(total.cool) && std::isfinite(total.umax);
+  double r[4] = {total.diff, total.cool, total.umax, finite ? 0.0 : 1.0};
   comm_->max(r);
-  total.diff = r[0];
-  total.cool = r[1];
-  total.umax = r[2];
-  total.probe = r[3] > 0.0 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool bad = r[3] > 0.0;
+  total.diff = bad ? nan : r[0];
+  total.cool = bad ? nan : r[1];
+  total.umax = bad ? nan : r[2];
+  total.probe = bad ? nan : 0.0;
   return total;
 }
 
