@@ -21,9 +21,9 @@
 //      the density dissipation, column by column.
 //
 // Decomposed (decompose(), hydro/partition.hpp): every loop runs over this process's
-// columns (mine_), the ghost columns are exchanged before the three stages that read
-// other columns (the smoothing, pass A, pass B), and every sum over columns is formed from
-// shared per-column values in global column order.
+// columns (mine_), the ghost columns are exchanged before each stage that reads other
+// columns (the smoothing and, in 3-D, its flux form's second sweep; pass A; pass B), and
+// every sum over columns is formed from shared per-column values in global column order.
 
 #include <algorithm>
 #include <cmath>
