@@ -17,8 +17,10 @@ shake=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
 . "$(dirname "$0")/mpi_job.sh"
 
-# 6 x 4 columns of 41 points: blocks of 3 x 4 on 2 ranks, 3 x 2 on 4, 2 x 4 on 3
-grid="--grid-dim 3 --Lx 12 --Ly 8 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 5.68"
+# 6 x 4 columns of 41 points: blocks of 3 x 4 on 2 ranks, 3 x 2 on 4, 2 x 4 on 3; Γ = 28.3
+# takes 925 steps per cycle (5.68: 2840), each with about fifteen exchanges, which beside
+# the test command's background validation cost milliseconds on 3 or 4 ranks
+grid="--grid-dim 3 --Lx 12 --Ly 8 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 28.3"
 run="hydro $grid --transient 0 --cycles 1 --fields-every 4"
 "$shake" $run --out "$work/one" >"$work/one.log" 2>&1 || { cat "$work/one.log"; fail "one-process run failed"; }
 [ -s "$work/one/fields.xmf" ] || fail "the one-process run wrote no field snapshots"
@@ -32,7 +34,7 @@ python3 -c "import json,sys; sys.exit(0 if json.load(open('$work/np4/manifest.js
 [ "$(grep -c 'shake hydro: ' "$work/np2.log")" = 1 ] || { cat "$work/np2.log"; fail "-np 2: not one report"; }
 
 # a run of a few seconds, so that a stop at the first checkpoint finds it mid-way
-long="hydro $grid --transient 2 --cycles 1 --checkpoint-seconds 0"
+long="hydro $grid --transient 3 --cycles 1 --checkpoint-seconds 0"
 "$shake" $long --out "$work/ref" >"$work/ref.log" 2>&1 || { cat "$work/ref.log"; fail "reference failed"; }
 
 # (2) SIGTERM to the ranks, the resume on 3 ranks
@@ -60,5 +62,5 @@ refused() {  # refused NAME MESSAGE ARGS...: exit 2, the message once, no folder
 }
 refused schemeM "mpirun -np = 2: allowed 1 for shake hydro --scheme M" -np 2 "$shake" $run --scheme M
 refused narrow "mpirun -np = 2: allowed a process grid whose blocks are at least 2 columns wide" \
-  -np 2 "$shake" hydro --grid-dim 3 --Lx 6 --Ly 6 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 5.68 --cycles 1
+  -np 2 "$shake" hydro --grid-dim 3 --Lx 6 --Ly 6 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 28.3 --cycles 1
 echo "mpi hydro: same bytes at -np 2 and 4; stop on 2, resume on 3; kill and resume bit-identical; refusals"

@@ -1,8 +1,12 @@
 # Sourced by the shell tests of mpirun jobs (mpi_sweep.sh, mpi_hydro.sh), after they set
 # $work: Open MPI allowed to run as root the documented way (CI runs as root:
 # OMPI_ALLOW_RUN_AS_ROOT and its confirmation), $mpi (oversubscribed, unbound: -np 4 on two
-# cores), fail, and the helpers below.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# cores), fail, and the helpers below. Oversubscribed, Open MPI yields the core at every
+# poll of its progress loop (mpi_yield_when_idle); beside a process at nice 19 (the test
+# command's background validation) a yield hands it the core for up to a scheduler tick,
+# which made the 4-rank test 4x slower there (62.6 s against 15.0 s with the parameter 0).
+# shake's waits sleep instead (ranks.cpp, shaken/mpi/exchange.hpp), so the yield is off.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=0
 mpi="mpirun --oversubscribe --bind-to none"
 fail() { echo "$1"; exit 1; }
 

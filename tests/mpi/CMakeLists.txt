@@ -15,6 +15,7 @@ find_program(SHAKEN_MPIEXEC NAMES mpirun mpiexec REQUIRED)
 foreach(_np 2 4)
   add_test(NAME "mpi/the decomposed continuum on ${_np} ranks equals the undecomposed one bit for bit"
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   OMPI_MCA_mpi_yield_when_idle=0  # tests/cli/mpi_job.sh says why
                    ${SHAKEN_MPIEXEC} --oversubscribe --bind-to none -np ${_np} $<TARGET_FILE:mpi_decomposed_tests>)
   set_tests_properties("mpi/the decomposed continuum on ${_np} ranks equals the undecomposed one bit for bit"
                        PROPERTIES LABELS mpi TIMEOUT 300 PASS_REGULAR_EXPRESSION "all bit-identical")
