@@ -17,17 +17,17 @@
 #include <concepts>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <memory>
-#include <random>
 #include <string>
 #include <type_traits>
-#include <variant>
 #include <vector>
 
 #include "shaken/analysis/profile.hpp"
 #include "shaken/core/error.hpp"
 #include "shaken/core/shaking.hpp"
 #include "shaken/hydro/grid.hpp"
+#include "shaken/hydro/initial_state.hpp"
 #include "shaken/hydro/model.hpp"
 #include "shaken/hydro/params.hpp"
 #include "shaken/hydro/partition.hpp"
@@ -78,7 +78,7 @@ class Solver {
       frame_.Gamma = prm_.shaking->Gamma;
       t0_ = prm_.ft0 / prm_.shaking->frequency;
     }
-    initialise();
+    detail::set_initial_state<GridDim>(engine_, prm_, t0_);
   }
 
   // ----------------------------------------------------------------- running
@@ -274,11 +274,7 @@ class Solver {
   }
   /// The state fields whole on every process of a decomposed run.
   void gather() {
-    if constexpr (requires { engine_.exchange(); }) {
-      std::array<double*, GridDim + 2> f;
-      for (int i = 0; i < GridDim + 2; ++i) f[i] = engine_.state().fields[i].data();
-      engine_.exchange().share_columns(f, static_cast<std::size_t>(engine_.grid().nz()));
-    }
+    if constexpr (requires { engine_.gather_fields(); }) engine_.gather_fields();
   }
   [[noreturn, gnu::cold, gnu::noinline]] void throw_stalled() const {
     const auto& d = engine_.diagnostics();
@@ -292,111 +288,6 @@ class Solver {
     throw Stalled(buf);
   }
 
-  static double interp(const std::vector<double>& x, const std::vector<double>& y, double z) {
-    if (z <= x.front()) return y.front();
-    if (z >= x.back()) return y.back();
-    const auto it = std::upper_bound(x.begin(), x.end(), z);
-    const std::size_t j = static_cast<std::size_t>(it - x.begin());
-    const double w = (z - x[j - 1]) / (x[j] - x[j - 1]);
-    return y[j - 1] + w * (y[j] - y[j - 1]);
-  }
-
-  /// Standard normal numbers by Box–Muller on a 64-bit Mersenne Twister (portable).
-  struct Normal {
-    std::mt19937_64 rng;
-    double spare = 0.0;
-    bool has_spare = false;
-    double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-    double operator()() {
-      if (has_spare) {
-        has_spare = false;
-        return spare;
-      }
-      double u1 = uniform();
-      while (u1 <= 0.0) u1 = uniform();
-      const double u2 = uniform();
-      const double r = std::sqrt(-2.0 * std::log(u1));
-      spare = r * std::sin(2.0 * std::numbers::pi * u2);
-      has_spare = true;
-      return r * std::cos(2.0 * std::numbers::pi * u2);
-    }
-  };
-
-  void initialise() {
-    const auto& g = engine_.grid();
-    const int nz = g.nz();
-    const std::size_t nc = g.columns();
-    auto& st = engine_.state();
-    st.time = t0_;
-    st.steps = 0;
-    std::array<double, GridDim> u{};
-    if (const auto* l = std::get_if<InitialLayer>(&prm_.initial)) {
-      const bool noise = l->noise.value_or(GridDim > 1);
-      u[GridDim - 1] = l->uz;
-      // The noise perturbs the layer laterally, not its mean depth (docs/hydro.md, "A noised
-      // start that failed"): ξ₁, ξ₂ are drawn per column as before (per column: ξ₁, ξ₂,
-      // then its node factors) and centred over the columns, and the residue (the node
-      // factors' mean 0.995, the plate cutting off low z_bot) is removed by a uniform factor
-      // before the §4.4 renormalisation, which then corrects round-off only. That
-      // renormalisation puts a deficit on the ν ≈ 0.33 nodes, one or two per edge: it
-      // pushed them past close packing (or below 0) for the uncentred ξ's O(10 %) deficits.
-      std::vector<double> xi1(nc, 0.0), xi2(nc, 0.0), factor(noise ? g.size() : 0);
-      if (noise) {
-        Normal normal{std::mt19937_64(prm_.seed)};
-        double mean1 = 0.0, mean2 = 0.0;
-        for (std::size_t c = 0; c < nc; ++c) {
-          xi1[c] = normal();
-          xi2[c] = normal();
-          mean1 += xi1[c];
-          mean2 += xi2[c];
-          for (int k = 0; k < nz; ++k) factor[c * nz + k] = 0.99 + 0.01 * normal.uniform();
-        }
-        mean1 /= static_cast<double>(nc);
-        mean2 /= static_cast<double>(nc);
-        for (std::size_t c = 0; c < nc; ++c) {
-          xi1[c] -= mean1;
-          xi2[c] -= mean2;
-        }
-      }
-      for (std::size_t c = 0; c < nc; ++c) {
-        const double zb = 1.0 + 0.8 * xi1[c], zt = 1.07 + prm_.column_mass + 0.8 * xi2[c];
-        for (int k = 0; k < nz; ++k) {
-          const double z = g.z(k);
-          double n = 0.25 * (1.0 - std::tanh(z - zt)) * (1.0 - std::tanh(zb - z)) + 1e-6;
-          if (noise) n *= factor[c * nz + k];
-          engine_.set_primitive(c * nz + k, n, u, l->T);
-        }
-      }
-      if (noise) {
-        const double r = prm_.column_mass / engine_.column_mass();
-        for (std::size_t i = 0; i < g.size(); ++i)
-          engine_.set_primitive(i, r * engine_.n_at(i), u, l->T);
-      }
-      st.mass_target = prm_.column_mass;
-      engine_.renormalise();
-    } else if (const auto* un = std::get_if<InitialUniform>(&prm_.initial)) {
-      u[GridDim - 1] = un->uz;
-      for (std::size_t i = 0; i < g.size(); ++i) engine_.set_primitive(i, un->n, u, un->T);
-      engine_.apply_boundary_conditions();
-      st.mass_target = engine_.column_mass();
-    } else {
-      const auto& t = std::get<InitialTable>(prm_.initial);
-      for (std::size_t c = 0; c < nc; ++c)
-        for (int k = 0; k < nz; ++k) {
-          const double z = g.z(k);
-          u[GridDim - 1] = t.uz.empty() ? 0.0 : interp(t.z, t.uz, z);
-          engine_.set_primitive(c * nz + k, interp(t.z, t.n, z), u, interp(t.z, t.T, z));
-        }
-      engine_.apply_boundary_conditions();
-      st.mass_target = engine_.column_mass();
-      if (t.renormalise) {
-        st.mass_target = prm_.column_mass;
-        engine_.renormalise();
-      }
-    }
-    engine_.apply_boundary_conditions();
-    if constexpr (requires { engine_.apply_initial_floors(); }) engine_.apply_initial_floors();
-  }
 
   ParamsType prm_;
   Engine engine_;

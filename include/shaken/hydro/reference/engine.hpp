@@ -10,9 +10,10 @@
 // interior of each column (the hot loop) and on double at the wall nodes and tails; the
 // simd::Scalar instantiation runs everything on double (the scalar path for checking).
 //
-// Engine in three headers: this one (state, the step's sequence, the §4.3 controller),
-// reference/passes.hpp (passes A and B, the dissipations) and reference/stabilisation.hpp
-// (§4.4: smoothing, renormalisation, floors, faults).
+// Engine in five headers: this one (state, the §4.3 controller), reference/sequence.hpp
+// (the step's sequence), reference/passes.hpp (passes A and B, the dissipations),
+// reference/stabilisation.hpp (§4.4: smoothing, renormalisation, floors, faults) and
+// reference/decomposition.hpp (the columns over processes: exchanges and shared sums).
 //
 // One step = two fused passes over the grid:
 //   A: closures p, μ, λ, κ, γ; velocity and temperature gradients; τ_ab, q_a, the energy
@@ -90,27 +91,15 @@ class ReferenceEngine {
 
   /// From now on compute only the columns of x's block, with x for the ghost columns and
   /// the reductions (partition.hpp). The state must be whole (the same on every process).
-  void decompose(std::shared_ptr<Exchange> x) {
-    if (x->counts() != horizontal_counts(grid_) || x->nz() != grid_.nz())
-      throw InvalidParameter("decomposition", "a grid of other dimensions", "this solver's grid");
-    comm_ = std::move(x);
-    mine_ = columns_around(comm_->counts(), comm_->block(), 0);
-    near_ = columns_around(comm_->counts(), comm_->block(), 1);
-  }
+  void decompose(std::shared_ptr<Exchange> x);
   Exchange& exchange() const noexcept { return *comm_; }
+  /// Every field of the state whole on every process (Solver: after each advance; here:
+  /// after a fault, for its message).
+  void gather_fields();
 
   /// Horizontally averaged Π_zz = p - τ_zz at the plate and the ceiling, from the
   /// current state (boundary conditions applied).
-  WallStress wall_stress() const {
-    const int nz = grid_.nz();
-    for (std::size_t c : mine_) {
-      walls_[2 * c] = node_stress<kBottom>(cols_[c], 0);
-      walls_[2 * c + 1] = node_stress<kTop>(cols_[c], nz - 1);
-    }
-    const auto [plate, ceiling] = sum_walls();
-    const double nc = static_cast<double>(cols_.size());
-    return {plate / nc, ceiling / nc};
-  }
+  WallStress wall_stress() const;
 
   /// Column momentum P = <∫ n u_z dz> (trapezoid, mean over columns), plate frame.
   double momentum() const { return momentum(st_.fields); }
@@ -129,73 +118,7 @@ class ReferenceEngine {
   /// One time step, not beyond t_stop; geff(t) is the effective gravity. Returns the
   /// step used.
   template <class Gravity>
-  double step(double t_stop, const Gravity& gravity) {
-    const double geff = gravity(st_.time);
-    const auto& rc = prm_.reference;
-    // the momentum budget (a diagnostic): P before and after each stage
-    const bool budget = rc.momentum_budget;
-    MomentumBudget& mb = diag_.momentum;
-    double P = budget ? momentum(st_.fields) : 0.0;
-    const auto book = [&](double& entry, const std::array<Array, nf>& f) {
-      const double Pn = momentum(f);
-      entry += Pn - P;
-      P = Pn;
-    };
-    // 1. low-density smoothing of u and T (the ghost columns of the state first)
-    halo({Fi::n, Fi::T}, {}, 1);
-    if (rc.smoothing) smooth_low_density();
-    // 2. temperature positivity (the smoothing has counted T < 0 per column)
-    const bool negative = clip_temperature(rc.smoothing);
-    if (budget) {
-      const double w = smoothing_to_walls();  // what the flux form gave the walls, booked apart
-      mb.smoothing_walls -= w;
-      P -= w;
-      book(mb.smoothing, st_.fields);
-    }
-    // 3. mass renormalisation
-    if (rc.renormalise_mass) renormalise_mass(false);
-    // 4. boundary conditions
-    apply_bc();
-    if (budget) book(mb.renormalisation, st_.fields);
-    // 5. closures, fluxes (pass A) and the time step; pass B reads pass A's arrays and n
-    //    in the ghost columns
-    halo({Fi::u0, Fi::T}, {}, 1);
-    Reductions red = pass_a();
-    check_finite(red);
-    const auto [dt_used, land] = next_step(red, t_stop);
-    halo({Fi::n, Fi::n}, {}, Exchange::max_depth);  // the horizontal dissipation's reach
-    halo({0, -1}, pass_a_arrays(), 1);
-    const double walls = accumulate_stress(dt_used);
-    // tendencies and the Euler update (pass B); for the budget in three sweeps (the
-    // dissipations read only the old state, so the result is the same)
-    if (!budget) {
-      pass_b(dt_used, geff, kAllParts);
-    } else {
-      const double weight = -dt_used * geff * column_mass();
-      mb.walls += walls;
-      mb.gravity += weight;
-      mb.time += dt_used;
-      pass_b(dt_used, geff, kNodes);
-      P += walls + weight;  // so that `update` is what the update adds beyond them
-      book(mb.update, next_);
-      pass_b(dt_used, geff, kDensityDissipation);
-      book(mb.density_dissipation, next_);
-      pass_b(dt_used, geff, kOtherDissipation);
-      book(mb.other_dissipation, next_);
-    }
-    // 6. emergency smoothing: smoothed old fields + unsmoothed tendencies
-    if (negative) emergency_smoothing();
-    if (budget) book(mb.emergency, next_);
-    // 7. density floor, then the boundary conditions again so that the stored state
-    //    satisfies them (output, diagnostics)
-    for (int f = 0; f < nf; ++f) std::swap(st_.fields[f], next_[f]);
-    apply_density_floor();
-    apply_bc();
-    if (budget) book(mb.floor, st_.fields);
-    st_.time = land ? t_stop : st_.time + dt_used;
-    ++st_.steps;
-    return dt_used;
-  }
+  double step(double t_stop, const Gravity& gravity);  // reference/sequence.hpp
 
  private:
   struct Reductions {
@@ -337,50 +260,16 @@ class ReferenceEngine {
   }
 
   // ------------------------------------------------------------ decomposition
+  // (reference/decomposition.hpp)
   /// The ghost columns, `depth` deep, of the state fields `fields` (a field index range
-  /// [first, last]) and of `more` arrays (Exchange::halo). Empty arrays (a switched-off
-  /// term's) are left out.
-  void halo(std::pair<int, int> fields, std::span<Array* const> more, int depth) {
-    std::array<double*, nf + ntau + 2 * D + 2> a{};
-    std::size_t k = 0;
-    for (int f = fields.first; f <= fields.second; ++f) a[k++] = st_.fields[f].data();
-    for (Array* x : more)
-      if (!x->empty()) a[k++] = x->data();
-    comm_->halo(std::span<double* const>(a.data(), k), depth);
-  }
+  /// [first, last]) and of `more` arrays (Exchange::halo).
+  void halo(std::pair<int, int> fields, std::span<Array* const> more, int depth);
   /// What pass B reads of pass A in other columns: τ, q, p and λ_h.
-  std::span<Array* const> pass_a_arrays() {
-    std::size_t k = 0;
-    for (auto& t : tau_) pass_a_arrays_[k++] = &t;
-    for (auto& q : q_) pass_a_arrays_[k++] = &q;
-    pass_a_arrays_[k++] = &p_;
-    pass_a_arrays_[k++] = &lamh_;
-    return {pass_a_arrays_.data(), k};
-  }
-  /// Every field of the state whole on every process (after a fault, for its message).
-  void gather_fields() {
-    std::array<double*, nf> a{};
-    for (int f = 0; f < nf; ++f) a[f] = st_.fields[f].data();
-    comm_->share_columns(a, static_cast<std::size_t>(grid_.nz()));
-  }
+  std::span<Array* const> pass_a_arrays();
   /// A count and a lowest cell index summed and minimised over the processes.
-  std::pair<std::uint64_t, std::size_t> over_processes(std::pair<std::uint64_t, std::size_t> x) const {
-    std::uint64_t h = x.first, f = x.second;
-    comm_->sum(std::span<std::uint64_t>(&h, 1));
-    comm_->min(std::span<std::uint64_t>(&f, 1));
-    return {h, static_cast<std::size_t>(f)};
-  }
+  std::pair<std::uint64_t, std::size_t> over_processes(std::pair<std::uint64_t, std::size_t> x) const;
   /// Σ over all columns, in column order, of walls_ (plate, ceiling) after sharing it.
-  std::pair<double, double> sum_walls() const {
-    double* w = walls_.data();
-    comm_->share_columns(std::span<double* const>(&w, 1), 2);
-    double pl = 0.0, ce = 0.0;
-    for (std::size_t c = 0; c < cols_.size(); ++c) {
-      pl += walls_[2 * c];
-      ce += walls_[2 * c + 1];
-    }
-    return {pl, ce};
-  }
+  std::pair<double, double> sum_walls() const;
 
   /// The §4.4 smoothing weight s = exp(-rate n) over an array (batches on the SIMD path,
   /// std::exp on the scalar one).
@@ -454,5 +343,7 @@ class ReferenceEngine {
 
 }  // namespace shaken::hydro
 
+#include "shaken/hydro/reference/decomposition.hpp"
 #include "shaken/hydro/reference/passes.hpp"
+#include "shaken/hydro/reference/sequence.hpp"
 #include "shaken/hydro/reference/stabilisation.hpp"
