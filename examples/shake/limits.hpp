@@ -129,7 +129,7 @@ inline void check_limits(const HydroOptions& o) {
                                    "0 with --grid-dim 1 (a column's fields are its profiles)");
   detail::require_hdf5("fields-every", o.fields_every);
   // Lx, Ly, Lz >= 1 also in a column: its mass is that of the MD layer in the same box
-  // (column_mass_of, shake_hydro_impl.hpp), whose check names them box and height
+  // (column_mass_of, hydro_params.hpp), whose check names them box and height
   constexpr double inf = std::numeric_limits<double>::infinity();
   shaken::require_range("Lx", o.Lx, 1.0, inf, shaken::Bounds::closed_open);
   shaken::require_range("Ly", o.Ly, 1.0, inf, shaken::Bounds::closed_open);
