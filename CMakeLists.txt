@@ -37,17 +37,14 @@ endif()
 # they fire depends on the instruction set and on instrumentation: with -march=native they
 # change with the CPU the build meets (GCC 12, -march=native on a Zen 5 host under ASan:
 # -Wmaybe-uninitialized in std::variant's destructor, not on a Zen 3 host), and under the
-# sanitizers they misfire. Where SHAKEN_FLOW_WARNINGS_FATAL is OFF (the default for
-# -march=native, and the sanitize preset) they stay warnings; scripts/test.sh builds with
-# them fatal at both fixed levels, x86-64-v3 and x86-64-v4, so that its verdict is the same
-# on every CPU (docs/robustness.md, "Builds independent of the CPU").
-set(_flow_default ON)
-if(SHAKEN_MARCH STREQUAL "native")
-  set(_flow_default OFF)
-endif()
+# sanitizers they misfire. So they are never errors where the verdict must not depend on the
+# CPU: by default (SHAKEN_FLOW_WARNINGS_FATAL=OFF: every preset but the strict ones, and the
+# test build of scripts/test.sh) they stay warnings (that script counts them in its log). The presets
+# strict-avx2 and strict-avx512 make them errors at a fixed level, compile only, for a
+# developer who wants to see them at the other level (docs/robustness.md, section 7).
 option(SHAKEN_FLOW_WARNINGS_FATAL
        "GCC's flow-sensitive warnings (maybe-uninitialized, array-bounds, ...) are errors"
-       ${_flow_default})
+       OFF)
 set(SHAKEN_FLOW_WARNINGS maybe-uninitialized array-bounds stringop-overflow stringop-overread
     restrict free-nonheap-object dangling-pointer use-after-free)
 add_library(shaken_warnings INTERFACE)

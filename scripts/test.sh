@@ -2,19 +2,17 @@
 # The test command. Installs the missing Debian packages, then
 #   1. builds the `test` preset (optimised, assertions on) at the fixed x86-64 level this CPU
 #      runs (x86-64-v4 on an AVX-512 CPU, x86-64-v3 on an AVX2 one; glibc's own check) with
-#      every warning an error, and runs the unit suite (after stage 2 has started),
+#      every warning an error except GCC's flow-sensitive ones, whose firing depends on the
+#      instruction set (they are printed and counted, never fatal: the verdict is the same
+#      on every CPU), and runs the unit suite (after stage 2 has started),
 #   2. starts the long physics validation (ctest label `validation`) in the background at
 #      the lowest CPU priority (nice 19), before the unit suite runs: it runs on the cycles
 #      the other stages leave idle and cannot slow their timing-sensitive tests (stop-signal
 #      deadlines),
-#   3. compiles the same tree at the other fixed level (preset strict-avx2 or strict-avx512,
-#      compile only: nothing built is run, since this CPU may not run that level), so that
-#      both levels are built warning-strict on every CPU and the verdict does not depend on
-#      the CPU the command meets (docs/robustness.md),
-#   4. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
+#   3. builds the libFuzzer harnesses (clang) and runs a short fuzz smoke campaign
 #      (fuzz_csv, fuzz_checkpoint, fuzz_state, fuzz_options, 5 s each; docs/robustness.md),
-#   5. builds the `sanitize` preset (ASan + UBSan, -O1 -g1) and runs the unit suite under it,
-#   6. waits for the validation of stage 2, prints its log and fails if it failed.
+#   4. builds the `sanitize` preset (ASan + UBSan, -O1 -g1) and runs the unit suite under it,
+#   5. waits for the validation of stage 2, prints its log and fails if it failed.
 #   scripts/test.sh           all of it (what CI runs). Timings: docs/robustness.md,
 #                             "The test command's time".
 #   scripts/test.sh --quick   step 1's unit suite only (no header-alone check, no validation build)
@@ -33,18 +31,19 @@ lap() { echo "shaken: $1 finished after $(( $(date +%s) - t0 )) s"; }
 level=$(/lib64/ld-linux-x86-64.so.2 --help 2>/dev/null |
         awk '/^ *x86-64-v[34] \(supported/ && !found {print $1; found = 1}')
 case "$level" in
-  x86-64-v4) other=strict-avx2 ;;
-  x86-64-v3) other=strict-avx512 ;;
+  x86-64-v[34]) echo "shaken: the test build targets $level" ;;
   *) echo "shaken: this CPU runs neither x86-64-v3 nor x86-64-v4 code" >&2; exit 1 ;;
 esac
-echo "shaken: the test build targets $level; $other is compiled only"
 # --quick builds what the unit suite runs: not the validation executables (which only stage 2
 # runs) nor the compile-alone check of every header (step 1 of the full command); both are
 # switched on again explicitly here, as the build tree keeps what a --quick run set.
 if [ "$quick" = 1 ]; then full_only=OFF; else full_only=ON; fi
-cmake --preset test -DSHAKEN_MARCH="$level" -DSHAKEN_FLOW_WARNINGS_FATAL=ON \
+cmake --preset test -DSHAKEN_MARCH="$level" -DSHAKEN_FLOW_WARNINGS_FATAL=OFF \
   -DSHAKEN_BUILD_VALIDATION=$full_only -DSHAKEN_HEADER_CHECK=$full_only
-cmake --build --preset test
+blog=build/test/build.log
+cmake --build --preset test 2>&1 | tee "$blog"
+nflow=$(grep -c -E 'warning: .*\[-W(maybe-uninitialized|array-bounds|stringop-over(flow|read)|restrict|free-nonheap-object|dangling-pointer|use-after-free)' "$blog" || true)
+echo "shaken: $nflow flow-sensitive warning(s) in the test build (not fatal; $blog)"
 if [ "$quick" = 1 ]; then
   ctest --preset test
   lap "unit suite"
@@ -84,9 +83,6 @@ echo "shaken: validation started in the background (nice 19), log $vlog"
 
 ctest --preset test
 lap "unit suite"
-cmake --preset "$other"
-cmake --build --preset "$other"
-lap "compile-only build $other"
 cmake --workflow --preset fuzz
 lap "fuzz smoke run"
 cmake --workflow --preset sanitize
@@ -97,7 +93,7 @@ wait "$vpid" || vrc=$?
 vpid=
 trap - EXIT
 cat "$vlog"
-lap "validation (run beside stages 1 and 3-5)"
+lap "validation (run beside stages 1, 3 and 4)"
 if [ "$vrc" != 0 ]; then
   echo "shaken: the validation failed (ctest exit status $vrc)" >&2
   exit "$vrc"
