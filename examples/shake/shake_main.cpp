@@ -59,7 +59,7 @@ void refuse_ranks(const char* command) {
 }
 
 /// Under mpirun a continuum run is decomposed over the ranks (HydroRun): on a 2-D or 3-D grid
-/// of scheme R.
+/// (either scheme, every stepper).
 void refuse_undecomposable(const shake::HydroOptions& o) {
   if (!shake::ranks().distributed()) return;
   const std::string np = std::to_string(shake::ranks().size);
@@ -67,10 +67,6 @@ void refuse_undecomposable(const shake::HydroOptions& o) {
     throw shaken::InvalidParameter("mpirun -np", np,
                                    "1 for shake hydro --grid-dim 1 (a column is not divided; "
                                    "mpirun -np K shake hydro divides a 2-D or 3-D grid)");
-  if (o.scheme != "R")
-    throw shaken::InvalidParameter("mpirun -np", np,
-                                   "1 for shake hydro --scheme M (only scheme R's grid is divided over ranks "
-                                   "so far)");
   // the solver's horizontal counts (hydro::Solver)
   const auto count = [](double L, double d) { return static_cast<int>(std::llround(L / d)); };
   shake::check_divisible({count(o.Lx, o.dx), o.grid_dim == 3 ? count(o.Ly, o.dx) : 1});

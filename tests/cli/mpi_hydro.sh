@@ -5,12 +5,13 @@
 #   (1) -np 2 and 4 (oversubscribed) write the same files, byte for byte (the profiles,
 #       z_max, the spectrum, the horizontal r.m.s. series, the HDF5 field snapshots and
 #       their index; manifests without wall times and the rank count), as one process;
+#   (1') the same for scheme M: its explicit stepper on 2 ranks, its IMEX stepper on 3;
 #   (2) SIGTERM to the ranks of -np 2 at the first checkpoint: exit 130, rank 0 says how to
 #       continue, and the run resumed on 3 ranks is bit-identical to the uninterrupted one;
 #   (3) a rank killed outright (SIGKILL) ends the job with a message, and the resume as one
 #       process is bit-identical;
-#   (4) refused before anything is written, exit 2 with one message: scheme M, and a grid
-#       too narrow for the ranks.
+#   (4) refused before anything is written, exit 2 with one message: a grid too narrow for
+#       the ranks.
 # (mpi_job.sh: running as root, the helpers.)
 set -u
 shake=$1; work=$2
@@ -32,6 +33,16 @@ done
 python3 -c "import json,sys; sys.exit(0 if json.load(open('$work/np4/manifest.json'))['ranks'] == 4 else 1)" ||
   fail "the manifest of -np 4 does not say 4 ranks"
 [ "$(grep -c 'shake hydro: ' "$work/np2.log")" = 1 ] || { cat "$work/np2.log"; fail "-np 2: not one report"; }
+
+# (1') scheme M, explicit on 2 ranks and IMEX on 3
+for m in "2 explicit" "3 imex"; do
+  set -- $m
+  "$shake" $run --scheme M --stepper $2 --out "$work/M$2" >"$work/M$2.log" 2>&1 ||
+    { cat "$work/M$2.log"; fail "scheme M ($2), one process, failed"; }
+  $mpi -np $1 "$shake" $run --scheme M --stepper $2 --out "$work/M$2np$1" >"$work/M$2np$1.log" 2>&1 ||
+    { cat "$work/M$2np$1.log"; fail "mpirun -np $1 shake hydro --scheme M --stepper $2 failed"; }
+  same_folders "$work/M$2" "$work/M$2np$1" || fail "scheme M ($2): -np $1 differs from one process"
+done
 
 # a run of a few seconds, so that a stop at the first checkpoint finds it mid-way
 long="hydro $grid --transient 3 --cycles 1 --checkpoint-seconds 0"
@@ -60,7 +71,6 @@ refused() {  # refused NAME MESSAGE ARGS...: exit 2, the message once, no folder
   [ $rc -eq 2 ] && [ "$(grep -c "$msg" "$work/$name.log")" = 1 ] || { cat "$work/$name.log"; fail "$name: exit $rc"; }
   [ -z "$(ls -A "$work/$name" 2>/dev/null)" ] || fail "$name: files written: $(ls "$work/$name")"
 }
-refused schemeM "mpirun -np = 2: allowed 1 for shake hydro --scheme M" -np 2 "$shake" $run --scheme M
 refused narrow "mpirun -np = 2: allowed a process grid whose blocks are at least 2 columns wide" \
   -np 2 "$shake" hydro --grid-dim 3 --Lx 6 --Ly 6 --dx 2 --Lz 20 --dz 0.5 --S 8 --Gamma 28.3 --cycles 1
-echo "mpi hydro: same bytes at -np 2 and 4; stop on 2, resume on 3; kill and resume bit-identical; refusals"
+echo "mpi hydro: same bytes at -np 2 and 4 (scheme M: 2 and 3); stop on 2, resume on 3; kill and resume bit-identical; refusals"

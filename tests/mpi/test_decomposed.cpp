@@ -9,68 +9,11 @@
 // state; its counters start at the restore).
 // Exits 1 naming the first difference.
 
-#include <mpi.h>
-
-#include <array>
-#include <cstdio>
-#include <cstring>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <shaken/hydro.hpp>
-#include <shaken/mpi/exchange.hpp>
-
-namespace hy = shaken::hydro;
+#include "decomposed.hpp"
 
 namespace {
 
-int rank_ = 0, size_ = 1, failures_ = 0;
-
-void check(bool ok, const std::string& what) {
-  if (ok) return;
-  ++failures_;
-  std::fprintf(stderr, "rank %d of %d: FAILED: %s\n", rank_, size_, what.c_str());
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-/// got (decomposed, on every rank) against want (rank 0's undecomposed solver; null on the
-/// other ranks, which take part in the collective calls only).
-template <class Solver>
-void compare(const Solver& got, const Solver* want_or_null, const std::string& what, bool counters = true) {
-  const double mass = got.column_mass();  // collective
-  const auto sg = got.wall_stress();      // collective
-  if (!want_or_null) return;
-  const Solver& want = *want_or_null;
-  const auto &g = got.state(), &w = want.state();
-  for (std::size_t f = 0; f < g.fields.size(); ++f)
-    for (std::size_t i = 0; i < g.fields[f].size(); ++i)
-      if (!same_bits(g.fields[f][i], w.fields[f][i])) {
-        check(false, what + ": field " + std::to_string(f) + " at cell " + std::to_string(i) + ": " +
-                         std::to_string(g.fields[f][i]) + " against " + std::to_string(w.fields[f][i]));
-        return;
-      }
-  check(same_bits(g.time, w.time) && g.steps == w.steps && same_bits(g.dt, w.dt), what + ": time, steps or dt");
-  check(same_bits(g.plate_stress_integral, w.plate_stress_integral) &&
-            same_bits(g.ceiling_stress_integral, w.ceiling_stress_integral) && same_bits(g.stress_time, w.stress_time),
-        what + ": stress integrals");
-  check(same_bits(mass, want.column_mass()), what + ": column mass");
-  const auto sw = want.wall_stress();
-  check(same_bits(sg.plate, sw.plate) && same_bits(sg.ceiling, sw.ceiling), what + ": wall stress");
-  if (!counters) return;  // a restored solver counts from its restore
-  const auto &dg = got.diagnostics(), &dw = want.diagnostics();
-  check(dg.negative_T.count == dw.negative_T.count && dg.density_floor.count == dw.density_floor.count &&
-            dg.density_floor.first_cell == dw.density_floor.first_cell && dg.step_limits.steps == dw.step_limits.steps &&
-            same_bits(dg.max_abs_mass_correction, dw.max_abs_mass_correction),
-        what + ": diagnostics");
-  const auto &mg = dg.momentum, &mw = dw.momentum;
-  check(same_bits(mg.walls, mw.walls) && same_bits(mg.update, mw.update) && same_bits(mg.smoothing, mw.smoothing) &&
-            same_bits(mg.smoothing_walls, mw.smoothing_walls) && same_bits(mg.renormalisation, mw.renormalisation) &&
-            same_bits(mg.density_dissipation, mw.density_dissipation) && same_bits(mg.floor, mw.floor),
-        what + ": momentum budget");
-}
+using namespace decomposed;
 
 /// A small layer of S = 8, Γ = 5.68 with the lateral noise of the initial layer, so that
 /// every column differs from its neighbours.
@@ -126,26 +69,10 @@ void run_case(std::array<int, 2> dims, int threads, bool conservative, bool budg
   compare(again, w, what + ", restored and continued", false);
 }
 
-/// Every process grid of size_ ranks whose blocks are at least two columns wide.
-template <int D>
-std::vector<std::array<int, 2>> process_grids() {
-  const std::array<int, 2> n = D == 3 ? std::array<int, 2>{7, 6} : std::array<int, 2>{9, 1};
-  std::vector<std::array<int, 2>> out;
-  for (int px = 1; px <= size_; ++px)
-    if (size_ % px == 0) {
-      const int py = size_ / px;
-      if (n[0] / px >= 2 && (py == 1 || n[1] / py >= 2)) out.push_back({px, py});
-    }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int provided = 0;  // the solvers' threads never call MPI (core/team.hpp: Team::single)
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  start(argc, argv);
   int cases = 0;
   for (const auto& dims : process_grids<3>()) {
     run_case<3>(dims, 1, true, false);
@@ -167,10 +94,5 @@ int main(int argc, char** argv) {
     }
     check(refused, "a process grid of blocks narrower than 2 columns refused");
   }
-  int total = failures_;
-  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (rank_ == 0)
-    std::printf("decomposed continuum, %d ranks: %d cases, %s\n", size_, cases, total ? "FAILED" : "all bit-identical");
-  MPI_Finalize();
-  return total == 0 && cases > 0 ? 0 : 1;
+  return finish("decomposed continuum (scheme R)", cases);
 }

@@ -14,22 +14,38 @@
 // tangential momentum set exactly to zero, so the scheme conserves mass to round-off
 // (while the density floor is not hit; floor additions are counted in the diagnostics).
 //
-// The engine works dimension by dimension on lines: each line along axis a is copied into
-// a buffer with two ghost cells per side (muscl/line.hpp), and the face fluxes of the line
-// are computed on xsimd batches of consecutive faces (scalar tail; muscl/face_flux.hpp);
-// the per-cell pass (primitives, closures, sound speed) runs on batches of cells.
-// simd::Scalar (the execution-width policy Width) runs the same kernels on double only.
+// The engine works dimension by dimension. Along z each column is copied into a line
+// buffer with two mirrored ghost cells per side (muscl/line.hpp), and its face fluxes are
+// computed on xsimd batches of consecutive faces (scalar tail; muscl/face_flux.hpp). Along
+// a horizontal axis the same kernel reads the grid's arrays directly: the face between two
+// neighbouring columns at consecutive heights is one batch (its four columns' cells are at
+// the same height, and z is the fastest index), so no horizontal line is copied and no
+// face's arithmetic depends on where a line starts. The per-cell pass (primitives,
+// closures, sound speed) runs on batches of each column's cells. simd::Scalar (the
+// execution-width policy Width) runs the same kernels on double only.
+//
+// Decomposed (decompose(), hydro/partition.hpp; muscl/decomposition.hpp): every loop runs
+// over this process's columns; before each stage's per-cell pass the conserved fields of
+// the columns two deep around them are exchanged (the reconstruction of a face reads two
+// cells on either side, the tangential gradients one more column, corners included), and
+// the per-cell pass runs on those columns too. The wall stresses, the floors' mass and
+// their first cells are formed from per-column values in global column order, so that a
+// run gives the same bits on every process grid.
 //
 // Density floor: see muscl/floors.hpp.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <memory>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "shaken/core/error.hpp"
 #include "shaken/hydro/detail/common.hpp"
 #include "shaken/hydro/flux/choice.hpp"
 #include "shaken/hydro/grid.hpp"
@@ -41,6 +57,7 @@
 #include "shaken/hydro/muscl/implicit_column.hpp"
 #include "shaken/hydro/muscl/line.hpp"
 #include "shaken/hydro/params.hpp"
+#include "shaken/hydro/partition.hpp"
 #include "shaken/hydro/step.hpp"
 
 namespace shaken::hydro::muscl {
@@ -94,6 +111,13 @@ class MusclEngine {
 
   void init(const P& prm, const Grid<D>& g);
 
+  // Decomposition (muscl/decomposition.hpp): from decompose(x) on, this process computes
+  // the columns of x->block() (hydro::Solver::decompose says what is collective).
+  void decompose(std::shared_ptr<Exchange> x);
+  Exchange& exchange() const noexcept { return *comm_; }
+  /// Every process's own columns of the state copied to every process.
+  void gather_fields();
+
   State<D>& state() noexcept { return st_; }
   const State<D>& state() const noexcept { return st_; }
   const Grid<D>& grid() const noexcept { return grid_; }
@@ -122,6 +146,10 @@ class MusclEngine {
   /// the face-flux sweep along z alone (accumulates into rhs(); call primitives_now()
   /// first): nz + 1 faces per column.
   void vertical_sweep_now() { sweep<vz>(); }
+  /// the face-flux sweep along horizontal axis A alone (likewise).
+  template <int A>
+    requires(A < D - 1)
+  void horizontal_sweep_now() { sweep<A>(); }
 
   void set_primitive(std::size_t i, double n, const std::array<double, D>& u, double T) {
     auto& U = st_.fields;
@@ -170,7 +198,7 @@ class MusclEngine {
 
   WallStress wall_stress() const {
     auto* self = const_cast<MusclEngine*>(this);  // workspace only; the state is unchanged
-    self->primitives(st_.fields);
+    self->primitives(self->st_.fields);            // (but for its ghost columns, made current)
     self->evaluate_rhs(0.0);
     return self->wall_now_;
   }
@@ -218,70 +246,79 @@ class MusclEngine {
   // more instructions; its outputs are only stored, so no rounding changes)
   template <class T>
   [[gnu::flatten]] void cell_primitives(const std::array<Array, nf>& U, std::size_t i);
-  void primitives(const std::array<Array, nf>& U) {
-    simd::for_batches<Width>(std::size_t{0}, grid_.size(), [&](std::size_t i, auto x) {
-      cell_primitives<decltype(x)>(U, i);
-    });
+  /// The per-cell pass on this process's columns and those two deep around them (their
+  /// conserved fields exchanged first), the gradients on those one deep.
+  void primitives(std::array<Array, nf>& U) {
+    halo(U, Exchange::max_depth);
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    for (std::size_t c : near2_) {
+      const std::size_t b = cols_[c].base;
+      simd::for_batches<Width>(b, b + nz, [&](std::size_t i, auto x) {
+        cell_primitives<decltype(x)>(U, i);
+      });
+    }
     if constexpr (D > 1) cell_gradients();
   }
   double stable_dt();
   void cell_gradients();
   void evaluate_rhs(double geff);
+  /// The face fluxes along axis A into rhs_: this process's columns, one line each along z,
+  /// column faces along the horizontal axes (muscl/decomposition.hpp).
   template <int A>
   void sweep() {
-    const int m = grid_.count[A];
-    const std::size_t stride = grid_.stride(A);
-    const std::size_t N = grid_.size();
-    // a line starts at every index whose coordinate along A is 0
-    const std::size_t block = stride * static_cast<std::size_t>(m);
-    for (std::size_t outer = 0; outer < N; outer += block)
-      for (std::size_t inner = 0; inner < stride; ++inner) line<A>(outer + inner, stride, m);
+    if constexpr (A == vz) {
+      for (std::size_t c : mine_) line(cols_[c].base);
+    } else {
+      column_faces<A>();
+    }
   }
+  void fill_line_buffers(std::size_t start);
+  /// The vertical line of the column at `start`: its faces, the walls, the divergence.
+  void line(std::size_t start);
   template <int A>
-  void fill_line_buffers(std::size_t start, std::size_t stride, int m);
-  template <int A>
-  void line(std::size_t start, std::size_t stride, int m);
-  /// Face fluxes jf = j0 ... m of the current line into flux_: batches, then a scalar tail.
+  void column_faces();
+  /// The face fluxes of faces(s) j = j0 ... j1 - 1 whose cells lie at base[o] + j in the
+  /// buffers of lb (muscl/face_flux.hpp, FaceCells), into lb.flux at j: batches, then a
+  /// scalar tail.
   template <int A, class Flux, class Lim>
-  void line_fluxes(int j0, int m, double h) {
+  void faces(const LB& lb, const std::size_t (&base)[4], int j0, int j1, double h) {
     const FaceConstants<Model> k{prm_.muscl.density_floor, prm_.muscl.temperature_floor, cv_, h,
                                  &prm_.model};
-    simd::for_batches<Width>(j0, m + 1, [&](int jf, auto x) {
-      face_flux<decltype(x), D, A, Model, Flux, Lim, VerticalFluxes>(lb_, static_cast<std::size_t>(jf), k);
+    simd::for_batches<Width>(j0, j1, [&](int j, auto x) {
+      face_flux<decltype(x), D, A, Model, Flux, Lim, VerticalFluxes>(
+          lb, column_face(base, static_cast<std::size_t>(j)), k);
     });
   }
   template <int A>
-  void call_line_fluxes(int j0, int m, double h) {
+  void call_faces(const LB& lb, const std::size_t (&base)[4], int j0, int j1, double h) {
     if constexpr (std::is_same_v<Policies, FromParams>)
-      (this->*line_fluxes_[A])(j0, m, h);
+      (this->*faces_[A])(lb, base, j0, j1, h);
     else
-      [&]<class F, class L>(Fixed<F, L>) { line_fluxes<A, F, L>(j0, m, h); }(Policies{});
+      [&]<class F, class L>(Fixed<F, L>) { faces<A, F, L>(lb, base, j0, j1, h); }(Policies{});
   }
   void choose_policies() {
     if constexpr (std::is_same_v<Policies, FromParams>)
       flux::with_policies(prm_.muscl.flux, prm_.muscl.limiter, [&]<class F, class L>() {
-        static_for<D>([&](auto a) { line_fluxes_[a] = &MusclEngine::line_fluxes<a, F, L>; });
+        static_for<D>([&](auto a) { faces_[a] = &MusclEngine::faces<a, F, L>; });
       });
     else
       [&]<class F, class L>(Fixed<F, L>) { flux::require_named_pair<F, L>(prm_.muscl); }(Policies{});
   }
-  void apply_floors() {
-    const auto& mc = prm_.muscl;
-    for (const auto& c : cols_)
-      column_density_floor<D>(st_.fields, c.base, grid_.nz(), mc.density_floor,
-                              mc.temperature_floor, cv_, conserve_floor_mass_, st_.time, diag_,
-                              floor_mass_);
-    temperature_floor<D>(st_.fields, grid_.size(), mc.temperature_floor, cv_, st_.time, diag_);
-  }
+  // (muscl/decomposition.hpp)
+  /// The floors on this process's columns; their counts, first cells and mass over all.
+  void apply_floors();
   void smooth_low_density();
-  void check_finite() {
-    const kernels::NonFinite bad = kernels::first_non_finite(st_.fields, grid_.size());
-    if (!bad.found) return;
-    kernels::record_non_finite(diag_, bad, st_.time);
-    if (prm_.stop_on_fault)
-      throw SolverFault("shaken::hydro: non-finite conserved field " + std::to_string(bad.field) +
-                        " at cell " + std::to_string(bad.cell) + " at t = " +
-                        std::to_string(st_.time) + ", step " + std::to_string(st_.steps));
+  void check_finite();
+  /// The ghost columns, `depth` deep, of the conserved fields.
+  void halo(std::array<Array, nf>& U, int depth);
+  /// The mean over all columns of walls_ (plate, ceiling), added in column order.
+  WallStress mean_walls();
+  /// body(i) for every cell of this process's columns, in index order.
+  template <class F>
+  void for_my_cells(F&& body) const {
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    for (std::size_t c : mine_)
+      for (std::size_t i = cols_[c].base, e = i + nz; i < e; ++i) body(i);
   }
 
   P prm_{};
@@ -295,8 +332,17 @@ class MusclEngine {
   std::array<std::array<std::vector<double>, D>, D> gbuf_;
   std::array<std::vector<double>, nf> flux_;  // face fluxes of the current line
   LB lb_{};                                   // views of buf_, gbuf_, flux_
-  using LineFluxes = void (MusclEngine::*)(int, int, double);
-  std::array<LineFluxes, D> line_fluxes_{};  // FromParams: the chosen instantiation per axis
+  // the column faces' fluxes: the first face of a line (reused for its last when the line
+  // is whole here) and two alternating ones, nz values per field each
+  std::array<std::array<std::vector<double>, nf>, 3> planes_;
+  using Faces = void (MusclEngine::*)(const LB&, const std::size_t (&)[4], int, int, double);
+  std::array<Faces, D> faces_{};  // FromParams: the chosen instantiation per axis
+  // the processes of a decomposed run (Alone: this one); this process's columns and those
+  // one and two deep around them; per-column wall stresses and floor mass of the current
+  // evaluation and stage
+  std::shared_ptr<Exchange> comm_;
+  std::vector<std::size_t> mine_, near1_, near2_;
+  std::vector<double> walls_, floor_cols_;
   double cv_ = 1.5;
   WallStress wall_now_{};
   bool conserve_floor_mass_ = true;
@@ -307,3 +353,4 @@ class MusclEngine {
 
 #include "shaken/hydro/muscl/engine_impl.hpp"
 #include "shaken/hydro/muscl/engine_imex.hpp"
+#include "shaken/hydro/muscl/decomposition.hpp"

@@ -53,16 +53,15 @@ void MusclEngine<D, Model, Stepper, Width, Policies>::imex_stage_value(int i, do
   requires imex
 {
   auto& U = st_.fields;
-  const std::size_t N = grid_.size();
   std::array<double, stages> e{}, m{};
   for (int f = 0; f < nf; ++f)
-    for (std::size_t c = 0; c < N; ++c) {
+    for_my_cells([&](std::size_t c) {
       for (int j = 0; j < i; ++j) {
         e[static_cast<std::size_t>(j)] = erate_[static_cast<std::size_t>(j)][f][c];
         m[static_cast<std::size_t>(j)] = irate_[static_cast<std::size_t>(j)][f][c];
       }
       U[f][c] = step::stage_value<Stepper>(i, dt, u0_[f][c], e, m);
-    }
+    });
 }
 
 template <int D, class Model, SchemeStepper Stepper, simd::Lanes Width, class Policies>
@@ -75,10 +74,10 @@ WallStress MusclEngine<D, Model, Stepper, Width, Policies>::imex_implicit_solve(
   const auto& mc = prm_.muscl;
   const typename ImplicitColumn<D, Model, Width>::Constants k{grid_.dz(), cv_, mc.density_floor,
                                                        mc.temperature_floor, &prm_.model};
-  for (int f = 0; f < nf; ++f) std::copy(U[f].begin(), U[f].end(), I[f].begin());  // the value
+  for (int f = 0; f < nf; ++f) for_my_cells([&](std::size_t c) { I[f][c] = U[f][c]; });  // the value
   const auto nz = static_cast<std::size_t>(grid_.nz());
-  WallStress w;
-  for (const auto& col : cols_) {
+  for (std::size_t j : mine_) {
+    const Column<D>& col = cols_[j];
     std::array<const double*, nf> r;
     std::array<double*, nf> p;
     for (int f = 0; f < nf; ++f) {
@@ -86,15 +85,11 @@ WallStress MusclEngine<D, Model, Stepper, Width, Policies>::imex_implicit_solve(
       p[static_cast<std::size_t>(f)] = U[f].data() + col.base;
     }
     const WallStress wc = implicit_.solve(r, p, nz, h, k);
-    w.plate += wc.plate;
-    w.ceiling += wc.ceiling;
+    walls_[2 * j] = wc.plate;
+    walls_[2 * j + 1] = wc.ceiling;
   }
-  const std::size_t N = grid_.size();
-  for (int f = 0; f < nf; ++f)
-    for (std::size_t c = 0; c < N; ++c) I[f][c] = (U[f][c] - I[f][c]) / h;
-  w.plate /= static_cast<double>(cols_.size());
-  w.ceiling /= static_cast<double>(cols_.size());
-  return w;
+  for (int f = 0; f < nf; ++f) for_my_cells([&](std::size_t c) { I[f][c] = (U[f][c] - I[f][c]) / h; });
+  return mean_walls();
 }
 
 template <int D, class Model, SchemeStepper Stepper, simd::Lanes Width, class Policies>
@@ -129,14 +124,13 @@ double MusclEngine<D, Model, Stepper, Width, Policies>::step_imex(double t_stop,
     acc.ceiling += S::explicit_b[si] * wall_now_.ceiling;
   }
   if constexpr (!imex_detail::stiffly_accurate<S>()) {
-    const std::size_t N = grid_.size();
     for (int f = 0; f < nf; ++f)
-      for (std::size_t c = 0; c < N; ++c) {
+      for_my_cells([&](std::size_t c) {
         double x = u0_[f][c];
         for (std::size_t j = 0; j < static_cast<std::size_t>(stages); ++j)
           x += dt * (S::explicit_b[j] * erate_[j][f][c] + S::implicit_b[j] * irate_[j][f][c]);
         U[f][c] = x;
-      }
+      });
     apply_floors();
   }
   return end_step(start, t_stop, acc);

@@ -1,6 +1,8 @@
 #pragma once
 // Member functions of muscl::MusclEngine (muscl/engine.hpp), physics.md §4.8.
 
+#include <tuple>
+
 #include "shaken/hydro/muscl/engine.hpp"
 
 namespace shaken::hydro::muscl {
@@ -26,18 +28,22 @@ void SHAKEN_MUSCL::init(const P& prm, const Grid<D>& g) {
   }
   cf_.assign(N);
   cv_ = Model::cv(prm.model);
-  int mmax = 0;
-  for (int a = 0; a < D; ++a) mmax = std::max(mmax, g.count[a]);
-  for (auto& b : buf_) b.assign(static_cast<std::size_t>(mmax + 4), 0.0);
-  for (auto& f : flux_) f.assign(static_cast<std::size_t>(mmax + 1), 0.0);
+  const auto nz = static_cast<std::size_t>(g.nz());
+  for (auto& b : buf_) b.assign(nz + 4, 0.0);
+  for (auto& f : flux_) f.assign(nz + 1, 0.0);
+  for (auto& p : planes_)
+    for (auto& f : p) f.assign(nz, 0.0);
   if constexpr (D > 1)
     for (auto& r : gbuf_)
-      for (auto& c : r) c.assign(static_cast<std::size_t>(mmax + 4), 0.0);
+      for (auto& c : r) c.assign(nz + 4, 0.0);
   for (int s = 0; s < LB::nbuf; ++s) lb_.buf[s] = buf_[s].data();
   for (int b = 0; b < D; ++b)
     for (int c = 0; c < D; ++c) lb_.grad[b][c] = D > 1 ? gbuf_[b][c].data() : nullptr;
   for (int f = 0; f < nf; ++f) lb_.flux[f] = flux_[f].data();
+  walls_.assign(2 * cols_.size(), 0.0);
+  floor_cols_.assign(2 * cols_.size(), 0.0);
   choose_policies();
+  decompose(std::make_shared<Alone>(horizontal_counts(g), g.nz()));
 }
 
 SHAKEN_MUSCL_TEMPLATE
@@ -75,7 +81,7 @@ typename SHAKEN_MUSCL::StepStart SHAKEN_MUSCL::begin_step(double t_stop) {
   diag_.step_limits.record(s.land ? StepLimit::landing
                                   : smallest_limit(diag_.dt_advective, diag_.dt_diffusive,
                                                    diag_.dt_cooling, prm_.muscl.dt_max));
-  for (int f = 0; f < nf; ++f) std::copy(U[f].begin(), U[f].end(), u0_[f].begin());
+  for (int f = 0; f < nf; ++f) for_my_cells([&](std::size_t i) { u0_[f][i] = U[f][i]; });
   return s;
 }
 
@@ -108,13 +114,15 @@ double SHAKEN_MUSCL::step_explicit(double t_stop, const Gravity& gravity)
     evaluate_rhs(gravity(ts));
     acc.plate += stage.w * wall_now_.plate;
     acc.ceiling += stage.w * wall_now_.ceiling;
-    const std::size_t N = grid_.size();
-    for (int f = 0; f < nf; ++f) {
-      double* x = U[f].data();
-      const double* x0 = u0_[f].data();
-      const double* r = rhs_[f].data();
-      for (std::size_t i = 0; i < N; ++i) x[i] = a * x0[i] + b * (x[i] + dt * r[i]);
-    }
+    const std::size_t nz = static_cast<std::size_t>(grid_.nz());
+    for (int f = 0; f < nf; ++f)
+      for (std::size_t c : mine_) {
+        const std::size_t o = cols_[c].base;
+        double* x = U[f].data() + o;
+        const double* x0 = u0_[f].data() + o;
+        const double* r = rhs_[f].data() + o;
+        for (std::size_t i = 0; i < nz; ++i) x[i] = a * x0[i] + b * (x[i] + dt * r[i]);
+      }
     apply_floors();
   }
   return end_step(start, t_stop, acc);
@@ -155,10 +163,9 @@ void SHAKEN_MUSCL::cell_primitives(const std::array<Array, nf>& U, std::size_t i
 
 SHAKEN_MUSCL_TEMPLATE
 double SHAKEN_MUSCL::stable_dt() {
-  const std::size_t N = grid_.size();
   const auto& mc = prm_.muscl;
   double adv = 0.0, diff = 0.0, cool = 0.0;
-  for (std::size_t i = 0; i < N; ++i) {
+  for_my_cells([&](std::size_t i) {
     const double c = cf_.c[i];
     double s = 0.0;
     for (int a = 0; a < D; ++a) s += (std::abs(cf_.u[a][i]) + c) / grid_.spacing[a];
@@ -167,7 +174,10 @@ double SHAKEN_MUSCL::stable_dt() {
       diff = std::max(diff, std::max(cf_.kap[i] / cv_, 2.0 * cf_.mu[i] + cf_.lam[i]) / cf_.n[i]);
       cool = std::max(cool, cf_.gam[i] / (cv_ * cf_.n[i] * cf_.T[i]));
     }
-  }
+  });
+  std::array<double, 3> rates{adv, diff, cool};  // exact in any order
+  comm_->max(rates);
+  std::tie(adv, diff, cool) = std::tuple{rates[0], rates[1], rates[2]};
   // IMEX: the vertical diffusion is implicit, so only the horizontal axes limit (none in 1-D)
   constexpr int explicit_axes = imex ? D - 1 : D;
   double dtD = std::numeric_limits<double>::infinity();
@@ -188,7 +198,8 @@ SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::cell_gradients() {
   if constexpr (D > 1) {
     const int nz = grid_.nz();
-    for (const auto& c : cols_) {
+    for (std::size_t j : near1_) {
+      const Column<D>& c = cols_[j];
       for (int b = 0; b < D; ++b) {
         const double* u = cf_.u[b].data();
         // vertical derivative, mirror ghosts (u_z odd, others even)
@@ -213,26 +224,21 @@ void SHAKEN_MUSCL::cell_gradients() {
 
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::evaluate_rhs(double geff) {
-  const std::size_t N = grid_.size();
-  for (auto& r : rhs_) std::fill(r.begin(), r.end(), 0.0);
-  wall_now_ = {};
+  for (auto& r : rhs_) for_my_cells([&](std::size_t i) { r[i] = 0.0; });
   static_for<D>([&](auto ax) { sweep<ax>(); });
   // sources: gravity and collisional cooling
-  for (std::size_t i = 0; i < N; ++i) {
+  for_my_cells([&](std::size_t i) {
     rhs_[Fi::uz][i] -= cf_.n[i] * geff;
     rhs_[Fi::T][i] -= cf_.n[i] * cf_.u[vz][i] * geff + cf_.gam[i];
-  }
-  wall_now_.plate /= static_cast<double>(cols_.size());
-  wall_now_.ceiling /= static_cast<double>(cols_.size());
+  });
+  wall_now_ = mean_walls();
 }
 
-/// The line buffers of the line at `start` along A (index j + 2 for cell j): mirror
-/// ghosts at the walls (the normal velocity and, for the tangential gradients ∂_c u_A, the
-/// gradient change sign), periodic ghosts horizontally.
+/// The line buffers of the column at `start` (index k + 2 for cell k): mirror ghosts at
+/// the walls (u_z and, for the tangential gradients ∂_c u_z, the gradient change sign).
 SHAKEN_MUSCL_TEMPLATE
-template <int A>
-void SHAKEN_MUSCL::fill_line_buffers(std::size_t start, std::size_t stride, int m) {
-  constexpr bool wall = (A == vz);
+void SHAKEN_MUSCL::fill_line_buffers(std::size_t start) {
+  const int m = grid_.nz();
   const Array* srcs[LB::nbuf];
   srcs[LB::kN] = &cf_.n;
   for (int b = 0; b < D; ++b) srcs[LB::kU + b] = &cf_.u[b];
@@ -241,39 +247,33 @@ void SHAKEN_MUSCL::fill_line_buffers(std::size_t start, std::size_t stride, int 
   srcs[LB::kLam] = &cf_.lam;
   srcs[LB::kKap] = &cf_.kap;
   for (int s = 0; s < LB::nbuf; ++s)
-    fill_line(srcs[s]->data() + start, stride, m, buf_[s].data() + 2, wall,
-              s == LB::kU + A ? -1.0 : 1.0);
+    fill_line(srcs[s]->data() + start, 1, m, buf_[s].data() + 2, true, s == LB::kU + vz ? -1.0 : 1.0);
   if constexpr (D > 1)
     for (int b = 0; b < D; ++b)
-      for (int c = 0; c < D; ++c)
-        if (c != A)
-          fill_line(cf_.grad[b][c].data() + start, stride, m, gbuf_[b][c].data() + 2, wall,
-                    b == A ? -1.0 : 1.0);
+      for (int c = 0; c < D - 1; ++c)
+        fill_line(cf_.grad[b][c].data() + start, 1, m, gbuf_[b][c].data() + 2, true,
+                  b == vz ? -1.0 : 1.0);
 }
 
 SHAKEN_MUSCL_TEMPLATE
-template <int A>
-void SHAKEN_MUSCL::line(std::size_t start, std::size_t stride, int m) {
-  constexpr bool wall = (A == vz);
-  const double h = grid_.spacing[A];
-  fill_line_buffers<A>(start, stride, m);
-  // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf
-  // (buffer index jf + 1 on its left); periodic lines compute faces 1 ... m and copy m to 0
-  call_line_fluxes<A>(wall ? 0 : 1, m, h);
-  if constexpr (wall) {
-    for (int side = 0; side < 2; ++side) {
-      const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);
-      const double pi_zz = flux_[Fi::u0 + A][jf];
-      for (int f = 0; f < nf; ++f) flux_[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
-      flux_[Fi::u0 + A][jf] = pi_zz;
-      (side == 0 ? wall_now_.plate : wall_now_.ceiling) += pi_zz;
-    }
-  } else {
-    for (int f = 0; f < nf; ++f) flux_[f][0] = flux_[f][static_cast<std::size_t>(m)];
+void SHAKEN_MUSCL::line(std::size_t start) {
+  const int m = grid_.nz();
+  const double h = grid_.spacing[vz];
+  fill_line_buffers(start);
+  // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf (buffer
+  // index jf + 1 on its left)
+  static constexpr std::size_t in_line[4] = {0, 1, 2, 3};
+  call_faces<vz>(lb_, in_line, 0, m + 1, h);
+  const std::size_t col = start / static_cast<std::size_t>(m);
+  for (int side = 0; side < 2; ++side) {
+    const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);
+    const double pi_zz = flux_[Fi::u0 + vz][jf];
+    for (int f = 0; f < nf; ++f) flux_[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
+    flux_[Fi::u0 + vz][jf] = pi_zz;
+    walls_[2 * col + static_cast<std::size_t>(side)] = pi_zz;
   }
   const double inv_h = 1.0 / h;
-  for (int f = 0; f < nf; ++f)
-    add_divergence(rhs_[f].data() + start, stride, m, flux_[f].data(), inv_h);
+  for (int f = 0; f < nf; ++f) add_divergence(rhs_[f].data() + start, 1, m, flux_[f].data(), inv_h);
 }
 
 /// The optional low-density smoothing of u and T (MusclControls::smoothing): [RC]'s blend
@@ -288,7 +288,7 @@ void SHAKEN_MUSCL::smooth_low_density() {
   std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
   for (int f = 0; f <= D; ++f) {  // u_0..u_{D-1}, then T
     Array& x = f < D ? cf_.u[f] : cf_.T;
-    for (std::size_t c = 0; c < cols_.size(); ++c) {
+    for (std::size_t c : mine_) {  // (reads the columns around: their primitives are current)
       const std::size_t b = cols_[c].base;
       filter_column(cols_, c, nz, x.data(), third, third, third, h.data(), bar.data());
       for (int k = 0; k < nz; ++k) {
@@ -299,11 +299,11 @@ void SHAKEN_MUSCL::smooth_low_density() {
     }
     std::swap(x, out);
   }
-  for (std::size_t i = 0; i < N; ++i) {
+  for_my_cells([&](std::size_t i) {
     std::array<double, D> u;
     for (int a = 0; a < D; ++a) u[a] = cf_.u[a][i];
     set_primitive(i, st_.fields[Fi::n][i], u, cf_.T[i]);
-  }
+  });
 }
 
 #undef SHAKEN_MUSCL

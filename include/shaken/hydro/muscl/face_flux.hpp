@@ -1,8 +1,11 @@
 #pragma once
 // Scheme M's face-flux kernel (physics.md §4.8): MUSCL reconstruction of (n, u, T) with a
 // SlopeLimiter, floors, the model's p and c_s at the face states, a RiemannSolver for the
-// inviscid flux, then the centred viscous and heat fluxes. Pure: reads one line's buffers
-// (LineBuffers), writes the face's fluxes; on double or an xsimd batch of consecutive faces.
+// inviscid flux, then the centred viscous and heat fluxes. Pure: reads the cells of a face's
+// stencil (FaceCells) from buffers (LineBuffers), writes the face's fluxes; on double or an
+// xsimd batch of faces whose cells lie at consecutive indices: consecutive faces of one line
+// buffer (the vertical faces), or the same horizontal face at consecutive heights, read from
+// the grid's arrays directly (muscl/engine.hpp).
 
 #include <concepts>
 #include <cstddef>
@@ -15,8 +18,8 @@
 
 namespace shaken::hydro::muscl {
 
-/// One line's buffers (index j + 2 for cell j, two ghosts per side) and face fluxes
-/// (index jf: the face between cells jf - 1 and jf).
+/// The buffers the kernel reads, one per cell field (a line's copy with two ghosts per side,
+/// or the grid's arrays), and those it writes the face fluxes into.
 template <int D>
 struct LineBuffers {
   static constexpr int nf = D + 2;
@@ -27,6 +30,21 @@ struct LineBuffers {
   const double* grad[D][D];  ///< tangential gradients ∂_c u_b (c != axis), D > 1
   double* flux[nf];
 };
+
+/// Where the kernel finds the four cells jf - 2 ... jf + 1 of face(s) jf (the face between
+/// cells jf - 1 and jf) in every buffer, for lane 0 (lane l at index + l), and where it stores
+/// the face's fluxes.
+struct FaceCells {
+  std::size_t cell[4];
+  std::size_t out;
+};
+/// Face jf of a line buffer (buffer index j + 2 for cell j): cells at jf ... jf + 3, flux jf.
+inline FaceCells line_face(std::size_t jf) noexcept { return {{jf, jf + 1, jf + 2, jf + 3}, jf}; }
+/// The face between columns whose bases are base[1] and base[2] (base[0], base[3]: the
+/// columns beyond them) at height k: cells base[o] + k, flux k.
+inline FaceCells column_face(const std::size_t (&base)[4], std::size_t k) noexcept {
+  return {{base[0] + k, base[1] + k, base[2] + k, base[3] + k}, k};
+}
 
 /// The face's constants: floors, c_v, the grid step along the axis, the model's parameters.
 template <class Model>
@@ -80,13 +98,12 @@ struct FaceValues {
   T left, right;
 };
 
-/// The values of buffer x on the left and right of face(s) jf from the four cells
-/// jf - 2 ... jf + 1 (buffer indices jf ... jf + 3), limited slopes by Lim.
+/// The values of buffer x on the left and right of face(s) at from its four cells
+/// jf - 2 ... jf + 1, limited slopes by Lim.
 template <class T, class Lim>
-[[gnu::always_inline]] inline FaceValues<T> reconstruct(const double* x, std::size_t jf) noexcept {
-  const std::size_t l = jf + 1;
-  const T xm = simd::load<T>(x + l - 1), x0 = simd::load<T>(x + l), x1 = simd::load<T>(x + l + 1),
-          x2 = simd::load<T>(x + l + 2);
+[[gnu::always_inline]] inline FaceValues<T> reconstruct(const double* x, const FaceCells& at) noexcept {
+  const T xm = simd::load<T>(x + at.cell[0]), x0 = simd::load<T>(x + at.cell[1]),
+          x1 = simd::load<T>(x + at.cell[2]), x2 = simd::load<T>(x + at.cell[3]);
   const T d1 = x1 - x0;
   return {x0 + T(0.5) * Lim::slope(x0 - xm, d1), x1 - T(0.5) * Lim::slope(d1, x2 - x1)};
 }
@@ -138,12 +155,12 @@ concept VerticalTransport =
 /// two cells, tangential gradients averaged from the cells) to F, or with
 /// ImplicitVerticalTransport along z their explicit remainder only.
 template <class T, int D, int A, class Model, VerticalTransport V = ExplicitTransport>
-[[gnu::always_inline]] inline void add_viscous_flux(const LineBuffers<D>& lb, std::size_t jf,
+[[gnu::always_inline]] inline void add_viscous_flux(const LineBuffers<D>& lb, const FaceCells& at,
                                                     double h, T (&F)[D + 2]) noexcept {
   constexpr bool implicit_part = std::same_as<V, ImplicitVerticalTransport> && A == D - 1;
   if constexpr (implicit_part && D == 1) return;  // the column: everything is implicit
   using L = LineBuffers<D>;
-  const std::size_t l = jf + 1, r = l + 1;
+  const std::size_t l = at.cell[1], r = at.cell[2];
   const auto ld = [&](int s, std::size_t i) { return simd::load<T>(lb.buf[s] + i); };
   const T mu = T(0.5) * (ld(L::kMu, l) + ld(L::kMu, r));
   const T lam = T(0.5) * (ld(L::kLam, l) + ld(L::kLam, r));
@@ -178,18 +195,17 @@ template <class T, int D, int A, class Model, VerticalTransport V = ExplicitTran
   }
 }
 
-/// The flux through the face(s) starting at flux index jf (cells jf - 1 | jf, buffer
-/// indices jf + 1 and jf + 2) along axis A, into lb.flux.
+/// The flux through the face(s) `at` along axis A, into lb.flux at at.out.
 template <class T, int D, int A, class Model, flux::RiemannSolver Flux, limiter::SlopeLimiter Lim,
           VerticalTransport V = ExplicitTransport>
-inline void face_flux(const LineBuffers<D>& lb, std::size_t jf,
+inline void face_flux(const LineBuffers<D>& lb, const FaceCells& at,
                       const FaceConstants<Model>& k) noexcept {
   using LB = LineBuffers<D>;
-  const FaceValues<T> n = reconstruct<T, Lim>(lb.buf[LB::kN], jf);
-  const FaceValues<T> t = reconstruct<T, Lim>(lb.buf[LB::kT], jf);
+  const FaceValues<T> n = reconstruct<T, Lim>(lb.buf[LB::kN], at);
+  const FaceValues<T> t = reconstruct<T, Lim>(lb.buf[LB::kT], at);
   T uL[D], uR[D];
   for (int b = 0; b < D; ++b) {
-    const FaceValues<T> u = reconstruct<T, Lim>(lb.buf[LB::kU + b], jf);
+    const FaceValues<T> u = reconstruct<T, Lim>(lb.buf[LB::kU + b], at);
     uL[b] = u.left;
     uR[b] = u.right;
   }
@@ -198,8 +214,8 @@ inline void face_flux(const LineBuffers<D>& lb, std::size_t jf,
   T F[D + 2];
   Flux::flux(L, R, F);
   for (T& x : F) x = rounded(x);
-  if constexpr (Model::has_transport) add_viscous_flux<T, D, A, Model, V>(lb, jf, k.h, F);
-  for (int f = 0; f < D + 2; ++f) simd::store(lb.flux[f] + jf, F[f]);
+  if constexpr (Model::has_transport) add_viscous_flux<T, D, A, Model, V>(lb, at, k.h, F);
+  for (int f = 0; f < D + 2; ++f) simd::store(lb.flux[f] + at.out, F[f]);
 }
 
 }  // namespace shaken::hydro::muscl

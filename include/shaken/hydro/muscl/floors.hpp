@@ -7,14 +7,17 @@
 // cells with n > 100 n_floor, each scaled by the common factor 1 - ΔM/Σn (u and T kept),
 // so that the column mass is conserved to round-off although the floor acts (the §4.8
 // scheme has no §4.4 renormalisation). Momentum and energy are not conserved by either step.
+// Pure kernels: they report what they raised (FloorHits, ColumnFloor); the engine counts it in
+// its diagnostics, summed over the processes of a decomposed run.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "shaken/hydro/detail/common.hpp"
 #include "shaken/hydro/grid.hpp"
-#include "shaken/hydro/kernels/faults.hpp"
 
 namespace shaken::hydro::muscl {
 
@@ -22,20 +25,36 @@ struct FloorMass {
   double added = 0.0, returned = 0.0;
 };
 
+/// How many cells a floor raised, and the lowest index among them (N: none).
+struct FloorHits {
+  std::uint64_t count = 0;
+  std::size_t first = static_cast<std::size_t>(-1);
+  void add(const FloorHits& o) noexcept {
+    count += o.count;
+    first = std::min(first, o.first);
+  }
+};
+
+/// What the density floor did to one column: the cells it raised, the mass it added, and
+/// the part of that taken back from the column's dense cells.
+struct ColumnFloor {
+  FloorHits hits;
+  double added = 0.0, returned = 0.0;
+};
+
 /// The density floor of one column (at base, nz cells) of the conserved fields U.
 template <int D>
-inline void column_density_floor(std::array<Array, D + 2>& U, std::size_t base, int nz, double nfl,
-                                 double tfl, double cv, bool conserve, double t, Diagnostics& diag,
-                                 FloorMass& mass) {
+inline ColumnFloor column_density_floor(std::array<Array, D + 2>& U, std::size_t base, int nz,
+                                        double nfl, double tfl, double cv, bool conserve) {
   using Fi = FieldIndex<D>;
   constexpr int nf = D + 2;
+  ColumnFloor out;
   double added = 0.0;
   for (int k = 0; k < nz; ++k) {
     const std::size_t i = base + static_cast<std::size_t>(k);
     const double n = U[Fi::n][i];
     if (!(n < nfl)) continue;
-    kernels::note_first(diag.density_floor, t, i);
-    ++diag.density_floor.count;
+    out.hits.add({1, i});
     added += nfl - n;
     if (n > 0.0) {
       const double r = nfl / n;
@@ -47,8 +66,8 @@ inline void column_density_floor(std::array<Array, D + 2>& U, std::size_t base, 
       U[Fi::T][i] = nfl * cv * tfl;
     }
   }
-  mass.added += added;
-  if (!(added > 0.0 && conserve)) return;
+  out.added = added;
+  if (!(added > 0.0 && conserve)) return out;
   const double donor = 100.0 * nfl;
   double W = 0.0;
   for (int k = 0; k < nz; ++k) {
@@ -57,32 +76,34 @@ inline void column_density_floor(std::array<Array, D + 2>& U, std::size_t base, 
   }
   // the factor stays above 1/2 (ΔM < W/2): otherwise the column is essentially all floor
   // and the mass is left unconserved (counted in FloorMass::added)
-  if (!(W > 2.0 * added)) return;
+  if (!(W > 2.0 * added)) return out;
   const double r = 1.0 - added / W;
   for (int k = 0; k < nz; ++k) {
     const std::size_t i = base + static_cast<std::size_t>(k);
     if (U[Fi::n][i] > donor)
       for (int f = 0; f < nf; ++f) U[f][i] *= r;
   }
-  mass.returned += added;
+  out.returned = added;
+  return out;
 }
 
-/// The temperature floor: E raised so that T >= tfl (n, n u kept).
+/// The temperature floor on cells [begin, end): E raised so that T >= tfl (n, n u kept).
 template <int D>
-inline void temperature_floor(std::array<Array, D + 2>& U, std::size_t N, double tfl, double cv,
-                              double t, Diagnostics& diag) {
+inline FloorHits temperature_floor(std::array<Array, D + 2>& U, std::size_t begin, std::size_t end,
+                                   double tfl, double cv) {
   using Fi = FieldIndex<D>;
-  for (std::size_t i = 0; i < N; ++i) {
+  FloorHits hits;
+  for (std::size_t i = begin; i < end; ++i) {
     const double n = U[Fi::n][i];
     double k = 0.0;
     for (int a = 0; a < D; ++a) k += U[Fi::u0 + a][i] * U[Fi::u0 + a][i];
     const double kin = 0.5 * k / n;
     if (U[Fi::T][i] - kin < cv * n * tfl) {
-      kernels::note_first(diag.negative_T, t, i);
-      ++diag.negative_T.count;
+      hits.add({1, i});
       U[Fi::T][i] = kin + cv * n * tfl;
     }
   }
+  return hits;
 }
 
 }  // namespace shaken::hydro::muscl

@@ -1,6 +1,7 @@
 #pragma once
 // Scheme M's line buffers: a grid line along one axis copied into a buffer with two ghost
-// cells per side, periodic horizontally, mirrored at the walls (physics.md §4.8).
+// cells per side, periodic horizontally, mirrored at the walls (physics.md §4.8), and the
+// divergence of a line's face fluxes.
 
 #include <algorithm>
 #include <cstddef>
@@ -44,6 +45,16 @@ inline void add_divergence(double* r, std::size_t stride, int m, const double* F
       x += F[j] * inv_h;
       x -= F[j + 1] * inv_h;
     }
+  }
+}
+
+/// r[k] += (Fm[k] - Fp[k]) / h for k < n, as add_divergence does it (Fm[k]/h, then
+/// - Fp[k]/h): the divergence of one column's faces on its two sides along a horizontal axis.
+inline void add_face_divergence(double* r, int n, const double* Fm, const double* Fp,
+                                double inv_h) noexcept {
+  for (int k = 0; k < n; ++k) {
+    r[k] += Fm[k] * inv_h;
+    r[k] -= Fp[k] * inv_h;
   }
 }
 
