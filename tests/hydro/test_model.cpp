@@ -243,3 +243,37 @@ TEST_CASE_TEMPLATE("closures_and_rates equals closures, sound_speed2 and cooling
     REQUIRE(ls.cool == M::cooling_rate_bound(n, t, prm));
   }
 }
+
+TEST_CASE_TEMPLATE("pressure_and_sound_speed2 (scheme M's face states) equals closures_and_rates' p and c2 exactly",
+                   M, model::Spheres, model::Disks) {
+  using B = xsimd::batch<double>;
+  typename M::Params prm;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> un(0.0, 1.3), ut(0.0, 3.0);
+  alignas(64) double n[B::size], t[B::size], p[B::size], c2[B::size];
+  for (int i = 0; i < 500; ++i) {
+    for (std::size_t l = 0; l < B::size; ++l) {
+      n[l] = (i + l) % 13 == 0 ? 0.0 : un(rng);
+      t[l] = (i + l) % 11 == 0 ? 0.0 : ut(rng);
+    }
+    B pb, cb;
+    M::pressure_and_sound_speed2(B::load_aligned(n), B::load_aligned(t), prm, pb, cb);
+    const auto lb = M::closures_and_rates(B::load_aligned(n), B::load_aligned(t), prm);
+    pb.store_aligned(p);
+    cb.store_aligned(c2);
+    alignas(64) double pw[B::size], cw[B::size];
+    lb.cl.p.store_aligned(pw);
+    lb.c2.store_aligned(cw);
+    for (std::size_t l = 0; l < B::size; ++l) {
+      CAPTURE(n[l]);
+      CAPTURE(t[l]);
+      REQUIRE(p[l] == pw[l]);
+      REQUIRE(c2[l] == cw[l]);
+      double ps = 0.0, cs = 0.0;
+      M::pressure_and_sound_speed2(n[l], t[l], prm, ps, cs);
+      const auto ls = M::closures_and_rates(n[l], t[l], prm);
+      REQUIRE(ps == ls.cl.p);
+      REQUIRE(cs == ls.c2);
+    }
+  }
+}

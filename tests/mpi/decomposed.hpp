@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +79,38 @@ inline std::vector<std::array<int, 2>> process_grids() {
       if (n[0] / px >= 2 && (py == 1 || n[1] / py >= 2)) out.push_back({px, py});
     }
   return out;
+}
+
+/// A non-finite density in one column of the last rank's block only (put into every rank's
+/// copy of the state, as a fault found there would be): every rank must throw SolverFault
+/// at the same step, not only the rank that owns the column (a rank that went on would wait
+/// for the others in its next exchange for ever: the test's timeout).
+template <class Solver>
+void fault_everywhere(Solver& s, const std::string& what) {
+  const auto& g = s.grid();
+  const auto counts = hy::horizontal_counts(g);
+  const auto b = s.engine().exchange().block();
+  std::array<int, 2> last{b.begin[0], b.begin[1]};  // this rank's first column ...
+  MPI_Allreduce(MPI_IN_PLACE, last.data(), 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD);  // ... the last rank's
+  const std::size_t col = static_cast<std::size_t>(last[0]) * static_cast<std::size_t>(counts[1]) +
+                          static_cast<std::size_t>(last[1]);
+  const std::size_t cell = col * static_cast<std::size_t>(g.nz()) + static_cast<std::size_t>(g.nz() / 2);
+  s.engine().state().fields[Solver::Fi::n][cell] = std::numeric_limits<double>::quiet_NaN();
+  unsigned long long steps = 0;
+  int threw = 0;
+  try {
+    s.advance_to(s.time() + 1.0);
+  } catch (const hy::SolverFault&) {
+    threw = 1;
+    steps = s.steps();
+  }
+  int all = threw;
+  MPI_Allreduce(MPI_IN_PLACE, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  check(all == 1, what + ": a non-finite value in the last rank's columns thrown on every rank");
+  unsigned long long lo = steps, hi = steps;
+  MPI_Allreduce(MPI_IN_PLACE, &lo, 1, MPI_UNSIGNED_LONG_LONG, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &hi, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
+  check(lo == hi, what + ": the fault thrown at the same step on every rank");
 }
 
 /// MPI started, the rank and size kept.

@@ -6,7 +6,8 @@
 // of the steps, the momentum budget), the wall stress and the column mass. In 2-D and 3-D,
 // for every process grid that K allows, with one and two threads per rank, for both of the
 // smoothing's forms, and for a run restored from a checkpoint on another process grid (its
-// state; its counters start at the restore).
+// state; its counters start at the restore); then a fault in one rank's columns, thrown by
+// every rank at the same step.
 // Exits 1 naming the first difference.
 
 #include "decomposed.hpp"
@@ -67,6 +68,7 @@ void run_case(std::array<int, 2> dims, int threads, bool conservative, bool budg
   if (want) want->advance_to(t0 + 0.1 / f);
   again.advance_to(t0 + 0.1 / f);
   compare(again, w, what + ", restored and continued", false);
+  fault_everywhere(again, what);
 }
 
 }  // namespace

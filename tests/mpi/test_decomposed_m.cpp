@@ -6,7 +6,8 @@
 // mass). For the explicit SSP-RK2 and the IMEX ARS(2,2,2) steppers, in 2-D and 3-D, on every
 // process grid that K allows; with the optional low-density smoothing (which reads the
 // columns around); with a density floor high enough to act in the dilute top; and restored
-// onto another process grid.
+// onto another process grid; then a fault in one rank's columns, thrown by every rank at the
+// same step.
 // Exits 1 naming the first difference.
 
 #include "decomposed.hpp"
@@ -71,6 +72,7 @@ int run_case(std::array<int, 2> dims, bool smoothing, const std::string& stepper
   if (want) want->advance_to(t0 + 0.06 / f);
   again.advance_to(t0 + 0.06 / f);
   compare(again, w, what + ", restored and continued", false);
+  fault_everywhere(again, what);
   return 1;
 }
 

@@ -27,6 +27,29 @@ concept Number = is_number<T>::value;
 
 // ------------------------------------------------------------------ number-type helpers
 
+/// x unchanged, as a value the compiler may not fuse into a later addition: GCC contracts
+/// a * b + c into an FMA across statements and inlined calls, which rounds differently, and
+/// which of two products it fuses into a sum can depend on the code around (Clang contracts
+/// within one expression only). A kernel whose result must not depend on where it is
+/// inlined passes its intermediate values through this.
+inline double rounded(double x) noexcept {
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_assoc_barrier)
+  x = __builtin_assoc_barrier(x);
+#endif
+#endif
+  return x;
+}
+template <class A>
+inline xsimd::batch<double, A> rounded(const xsimd::batch<double, A>& x) noexcept {
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_assoc_barrier)
+  return xsimd::batch<double, A>(__builtin_assoc_barrier(x.data));
+#endif
+#endif
+  return x;
+}
+
 /// c ? a : b, lane by lane for batches (compiled without a branch). The scalar one is a
 /// plain conditional (the compiler picks a move or a max; the value is the same).
 inline double select(bool c, double a, double b) noexcept { return c ? a : b; }

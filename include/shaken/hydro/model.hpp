@@ -140,6 +140,21 @@ struct JenkinsRichman {
     return evaluate<T, true>(n_in, temp, prm);
   }
 
+  /// p and c² alone (what a face state of scheme M needs), by the same arithmetic as
+  /// closures_and_rates: the restitution, √T and the transport coefficients are left out.
+  template <class T>
+  static void pressure_and_sound_speed2(const T& n_in, const T& temp, const Params& prm, T& p,
+                                        T& c2) noexcept {
+    const T n = simd::vmax(n_in, T(0.0));
+    const T t = simd::vmax(temp, T(0.0));
+    const T nu = T(volume) * n;
+    T nu_dchi;
+    const T ch = chi_and_slope(nu, prm, nu_dchi);
+    const T G = nu * ch;
+    p = n * t * (T(1.0) + T(pressure_coefficient(prm)) * G);
+    c2 = sound_speed2_of(t, nu, ch, nu_dchi, prm);
+  }
+
   /// Compressibility Z = p/(nT) = 1 + c G.
   template <class T>
   static T compressibility(const T& n, const Params& prm) noexcept {
@@ -173,10 +188,15 @@ struct JenkinsRichman {
   template <class T>
   static T sound_speed2_of(const T& t, const T& nu, const T& ch, const T& nu_dchi,
                            const Params& prm) noexcept {
+    // every intermediate rounded on its own: which products GCC fuses into the sums depends
+    // on the caller (closures_and_rates, sound_speed2, pressure_and_sound_speed2), and the
+    // three must agree bit for bit (tests/hydro/test_model.cpp)
+    using simd::rounded;
     const T c = T(pressure_coefficient(prm));
-    const T Z = T(1.0) + c * nu * ch;
-    const T ndZ = c * nu * (ch + nu_dchi);
-    return t * (Z + ndZ) + t * Z * Z * T(1.0 / cv(prm));
+    const T cnu = rounded(c * nu);
+    const T Z = rounded(T(1.0) + rounded(cnu * ch));
+    const T ndZ = rounded(cnu * rounded(ch + nu_dchi));
+    return rounded(t * rounded(Z + ndZ)) + rounded(rounded(t * Z) * rounded(Z * T(1.0 / cv(prm))));
   }
   template <class T>
   static T cooling_bound_of(const T& nu, const T& ch, const T& sqrt_t, const Params& prm) noexcept {

@@ -277,16 +277,18 @@ class MusclEngine {
   void line(std::size_t start);
   template <int A>
   void column_faces();
-  /// The face fluxes of faces(s) j = j0 ... j1 - 1 whose cells lie at base[o] + j in the
-  /// buffers of lb (muscl/face_flux.hpp, FaceCells), into lb.flux at j: batches, then a
-  /// scalar tail.
+  /// The face fluxes of faces(s) j = j0 ... j1 - 1 into lb.flux at j: batches, then a
+  /// scalar tail (muscl/face_flux.hpp, FaceCells). Along z the faces of one line buffer
+  /// (cells j ... j + 3; base unused: constant offsets the compiler folds), along a
+  /// horizontal axis one face at heights j (cells base[o] + j).
   template <int A, class Flux, class Lim>
   void faces(const LB& lb, const std::size_t (&base)[4], int j0, int j1, double h) {
     const FaceConstants<Model> k{prm_.muscl.density_floor, prm_.muscl.temperature_floor, cv_, h,
                                  &prm_.model};
     simd::for_batches<Width>(j0, j1, [&](int j, auto x) {
+      const auto sj = static_cast<std::size_t>(j);
       face_flux<decltype(x), D, A, Model, Flux, Lim, VerticalFluxes>(
-          lb, column_face(base, static_cast<std::size_t>(j)), k);
+          lb, A == vz ? line_face(sj) : column_face(base, sj), k);
     });
   }
   template <int A>

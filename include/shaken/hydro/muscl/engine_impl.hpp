@@ -262,8 +262,8 @@ void SHAKEN_MUSCL::line(std::size_t start) {
   fill_line_buffers(start);
   // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf (buffer
   // index jf + 1 on its left)
-  static constexpr std::size_t in_line[4] = {0, 1, 2, 3};
-  call_faces<vz>(lb_, in_line, 0, m + 1, h);
+  static constexpr std::size_t unused[4] = {};
+  call_faces<vz>(lb_, unused, 0, m + 1, h);
   const std::size_t col = start / static_cast<std::size_t>(m);
   for (int side = 0; side < 2; ++side) {
     const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);

@@ -53,11 +53,14 @@ struct FaceConstants {
   const typename Model::Params* model;
 };
 
-/// p and c_s² at a reconstructed face state, sharing χ when the model can.
+/// p and c_s² at a reconstructed face state: the model's own pair if it has one, else
+/// sharing χ when it can.
 template <class Model, class T>
 inline void pressure_and_sound_speed(const T& n, const T& t, const typename Model::Params& m, T& p,
                                      T& c2) noexcept {
-  if constexpr (requires { Model::template closures_and_rates<T>(n, t, m); }) {
+  if constexpr (requires { Model::template pressure_and_sound_speed2<T>(n, t, m, p, c2); }) {
+    Model::template pressure_and_sound_speed2<T>(n, t, m, p, c2);
+  } else if constexpr (requires { Model::template closures_and_rates<T>(n, t, m); }) {
     const auto ls = Model::template closures_and_rates<T>(n, t, m);
     p = ls.cl.p;
     c2 = ls.c2;
@@ -67,30 +70,11 @@ inline void pressure_and_sound_speed(const T& n, const T& t, const typename Mode
   }
 }
 
-/// x unchanged, as a value the compiler may not fuse into a later addition (GCC contracts
-/// a * b + c into an FMA across statements, which rounds differently). The kernels of one
-/// face below are forced inline into face_flux (out of line, the two face states went
-/// through memory and each side reloaded the stencil: the face flux 12 % slower); what
-/// each returns is kept as the rounded value it was as a separate call, so the fluxes do
-/// not depend on the inlining (bit-identical to the out-of-line kernels they replace).
-/// Clang contracts within one expression only.
-inline double rounded(double x) noexcept {
-#if defined(__has_builtin)
-#if __has_builtin(__builtin_assoc_barrier)
-  x = __builtin_assoc_barrier(x);
-#endif
-#endif
-  return x;
-}
-template <class A>
-inline xsimd::batch<double, A> rounded(const xsimd::batch<double, A>& x) noexcept {
-#if defined(__has_builtin)
-#if __has_builtin(__builtin_assoc_barrier)
-  return xsimd::batch<double, A>(__builtin_assoc_barrier(x.data));
-#endif
-#endif
-  return x;
-}
+// The kernels of one face below are forced inline into face_flux (out of line, the two
+// face states went through memory and each side reloaded the stencil: the face flux 12 %
+// slower); what each returns is kept as the rounded value it was as a separate call
+// (simd::rounded), so the fluxes do not depend on the inlining.
+using simd::rounded;
 
 /// One MUSCL-reconstructed variable on the two sides of face(s) jf.
 template <class T>
