@@ -68,6 +68,24 @@ void compare(const Solver& got, const Solver* want_or_null, const std::string& w
         what + ": momentum budget");
 }
 
+/// A small layer of S = 8, Γ = 5.68 with the lateral noise of the initial layer, so that
+/// every column differs from its neighbours: 7 x 6 columns in 3-D (uneven blocks for 2 and
+/// 4 ranks), 9 in 2-D, 48 cells or nodes of 0.5 high.
+template <int D>
+inline hy::Params<D, hy::model::Spheres> layer() {
+  auto p = hy::reference_params<D>(8.0, 5.68);
+  p.Lz = 24.0;
+  p.dz = 0.5;
+  if constexpr (D == 3) {
+    p.box = {7.0, 6.0};
+    p.dx = {1.0, 1.0};
+  } else {
+    p.box = {9.0};
+    p.dx = {1.0};
+  }
+  return p;
+}
+
 /// Every process grid of size_ ranks whose blocks are at least two columns wide.
 template <int D>
 inline std::vector<std::array<int, 2>> process_grids() {

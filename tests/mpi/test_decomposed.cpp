@@ -16,20 +16,10 @@ namespace {
 
 using namespace decomposed;
 
-/// A small layer of S = 8, Γ = 5.68 with the lateral noise of the initial layer, so that
-/// every column differs from its neighbours.
+/// The shared layer (decomposed.hpp) with scheme R's switches.
 template <int D>
 hy::Params<D, hy::model::Spheres> params(int threads, bool conservative, bool budget) {
-  auto p = hy::reference_params<D>(8.0, 5.68);
-  p.Lz = 24.0;
-  p.dz = 0.5;
-  if constexpr (D == 3) {
-    p.box = {7.0, 6.0};  // 7 x 6 columns: uneven blocks for 2 and 4 ranks
-    p.dx = {1.0, 1.0};
-  } else {
-    p.box = {9.0};
-    p.dx = {1.0};
-  }
+  auto p = layer<D>();
   p.threads = threads;
   p.reference.momentum_conserving_smoothing = conservative;
   p.reference.momentum_budget = budget;

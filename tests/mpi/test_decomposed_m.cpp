@@ -16,19 +16,10 @@ namespace {
 
 using namespace decomposed;
 
-/// The layer of test_decomposed.cpp (S = 8, Γ = 5.68, lateral noise), on scheme M's cells.
+/// The shared layer (decomposed.hpp) on scheme M's cells.
 template <int D>
 hy::Params<D, hy::model::Spheres> params(bool smoothing) {
-  auto p = hy::reference_params<D>(8.0, 5.68);
-  p.Lz = 24.0;
-  p.dz = 0.5;
-  if constexpr (D == 3) {
-    p.box = {7.0, 6.0};  // 7 x 6 columns: uneven blocks for 2 and 4 ranks
-    p.dx = {1.0, 1.0};
-  } else {
-    p.box = {9.0};
-    p.dx = {1.0};
-  }
+  auto p = layer<D>();
   p.muscl.smoothing = smoothing;
   p.muscl.density_floor = 2e-3;  // acts in the dilute top of this layer (checked below)
   return p;

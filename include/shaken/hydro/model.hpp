@@ -145,14 +145,9 @@ struct JenkinsRichman {
   template <class T>
   static void pressure_and_sound_speed2(const T& n_in, const T& temp, const Params& prm, T& p,
                                         T& c2) noexcept {
-    const T n = simd::vmax(n_in, T(0.0));
-    const T t = simd::vmax(temp, T(0.0));
-    const T nu = T(volume) * n;
-    T nu_dchi;
-    const T ch = chi_and_slope(nu, prm, nu_dchi);
-    const T G = nu * ch;
-    p = n * t * (T(1.0) + T(pressure_coefficient(prm)) * G);
-    c2 = sound_speed2_of(t, nu, ch, nu_dchi, prm);
+    const Local<T> s = local(n_in, temp, prm);
+    p = pressure_of(s, prm);
+    c2 = sound_speed2_of(s.t, s.nu, s.ch, s.nu_dchi, prm);
   }
 
   /// Compressibility Z = p/(nT) = 1 + c G.
@@ -164,12 +159,8 @@ struct JenkinsRichman {
   /// Adiabatic sound speed squared c² = T (Z + n dZ/dn) + T Z²/c_v (§6.10).
   template <class T>
   static T sound_speed2(const T& n_in, const T& temp, const Params& prm) noexcept {
-    const T n = simd::vmax(n_in, T(0.0));
-    const T t = simd::vmax(temp, T(0.0));
-    const T nu = T(volume) * n;
-    T nu_dchi;
-    const T ch = chi_and_slope(nu, prm, nu_dchi);
-    return sound_speed2_of(t, nu, ch, nu_dchi, prm);
+    const Local<T> s = local(n_in, temp, prm);
+    return sound_speed2_of(s.t, s.nu, s.ch, s.nu_dchi, prm);
   }
 
   /// γ₀ of the Δt_γ rule (§4.3), with the constant-e restitution: 12(1-e²)/√π (d = 3),
@@ -185,6 +176,25 @@ struct JenkinsRichman {
   }
 
  private:
+  /// What every closure starts from: n and T clamped at 0, ν, χ, ν dχ/dν and G = ν χ.
+  template <class T>
+  struct Local {
+    T n, t, nu, ch, nu_dchi, G;
+  };
+  template <class T>
+  static Local<T> local(const T& n_in, const T& temp, const Params& prm) noexcept {
+    Local<T> s;
+    s.n = simd::vmax(n_in, T(0.0));
+    s.t = simd::vmax(temp, T(0.0));
+    s.nu = T(volume) * s.n;
+    s.ch = chi_and_slope(s.nu, prm, s.nu_dchi);
+    s.G = s.nu * s.ch;
+    return s;
+  }
+  template <class T>
+  static T pressure_of(const Local<T>& s, const Params& prm) noexcept {
+    return s.n * s.t * (T(1.0) + T(pressure_coefficient(prm)) * s.G);
+  }
   template <class T>
   static T sound_speed2_of(const T& t, const T& nu, const T& ch, const T& nu_dchi,
                            const Params& prm) noexcept {
@@ -206,19 +216,15 @@ struct JenkinsRichman {
   template <class T, bool Rates>
   static LocalState<T> evaluate(const T& n_in, const T& temp, const Params& prm) noexcept {
     using std::sqrt;
-    const T n = simd::vmax(n_in, T(0.0));
-    const T t = simd::vmax(temp, T(0.0));
-    const T nu = T(volume) * n;
-    T nu_dchi;
-    const T ch = chi_and_slope(nu, prm, nu_dchi);
-    const T G = nu * ch;
+    const Local<T> s = local(n_in, temp, prm);
+    const T n = s.n, t = s.t, nu = s.nu, ch = s.ch, G = s.G;
     const T st = sqrt(t);
     const T nst = n * st;
     const T eT = restitution(t, prm);
     LocalState<T> out;
     Closures<T>& c = out.cl;
     c.G = G;
-    c.p = n * t * (T(1.0) + T(pressure_coefficient(prm)) * G);
+    c.p = pressure_of(s, prm);
     if constexpr (ParticleDim == 3) {
       c.mu = T(sqrtpi / 6.0) * nst * (T(1.0) + T(0.8 * (1.0 + 12.0 / pi)) * G);
       c.lambda = T(8.0 / (3.0 * sqrtpi)) * nst * G;
@@ -241,7 +247,7 @@ struct JenkinsRichman {
       }
     }
     if constexpr (Rates) {
-      out.c2 = sound_speed2_of(t, nu, ch, nu_dchi, prm);
+      out.c2 = sound_speed2_of(t, nu, ch, s.nu_dchi, prm);
       out.cool = cooling_bound_of(nu, ch, st, prm);
     } else {
       out.c2 = out.cool = T(0.0);

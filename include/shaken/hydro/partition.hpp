@@ -26,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "shaken/core/error.hpp"
 #include "shaken/core/team.hpp"
 
 namespace shaken::hydro {
@@ -104,6 +105,14 @@ class Exchange {
   /// True on every process if `b` is true on any (for decisions all must take together).
   virtual bool any(bool b) = 0;
 };
+
+/// Throws InvalidParameter unless x divides a grid of g's dimensions (what every engine's
+/// decompose checks first).
+template <class G>
+void require_same_grid(const Exchange& x, const G& g) {
+  if (x.counts() != horizontal_counts(g) || x.nz() != g.nz())
+    throw InvalidParameter("decomposition", "a grid of other dimensions", "this solver's grid");
+}
 
 /// One process: the whole grid is its block, and there is nothing to exchange.
 class Alone final : public Exchange {

@@ -21,8 +21,7 @@ namespace shaken::hydro::muscl {
 
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::decompose(std::shared_ptr<Exchange> x) {
-  if (x->counts() != horizontal_counts(grid_) || x->nz() != grid_.nz())
-    throw InvalidParameter("decomposition", "a grid of other dimensions", "this solver's grid");
+  require_same_grid(*x, grid_);
   comm_ = std::move(x);
   mine_ = columns_around(comm_->counts(), comm_->block(), 0);
   near1_ = columns_around(comm_->counts(), comm_->block(), 1);
