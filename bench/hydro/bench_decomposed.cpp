@@ -1,4 +1,5 @@
-// The decomposed continuum (scheme R, hydro/partition.hpp over shaken/mpi/exchange.hpp):
+// The decomposed continuum (hydro/partition.hpp over shaken/mpi/exchange.hpp; scheme R, and
+// scheme M's SSP-RK2 on the strong-scaling grid's cells, `BM_M_strong_44x44x640`):
 // time per step of a 3-D grid whose columns are divided over the ranks of
 //   mpirun -np K bench_decomposed [--benchmark_filter=...]
 // Strong scaling: 44 × 44 columns of 641 nodes (88σ × 88σ, Δx = 2, L_z = 160, Δz = 0.25;
@@ -43,8 +44,9 @@ Params<3, model::Spheres> grid(int nx, int ny, int threads) {
   return p;
 }
 
+template <class Solver = Solver<3, model::Spheres>>
 void steps(benchmark::State& state, const Params<3, model::Spheres>& p) {
-  Solver<3, model::Spheres> s(p);
+  Solver s(p);
   const auto& g = s.grid();
   s.decompose(std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, horizontal_counts(g), g.nz()));
   for (int i = 0; i < 10; ++i) s.step();  // warm up
@@ -64,6 +66,12 @@ void steps(benchmark::State& state, const Params<3, model::Spheres>& p) {
 void BM_strong_44x44x641(benchmark::State& state) { steps(state, grid(44, 44, static_cast<int>(state.range(0)))); }
 BENCHMARK(BM_strong_44x44x641)->Arg(1)->Arg(2)->Iterations(40)->Repetitions(3)->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+// scheme M (one thread: its sweeps are not threaded); cells count 2 stages per step
+void BM_M_strong_44x44x640(benchmark::State& state) {
+  steps<Solver<3, model::Spheres, scheme::Muscl, step::SspRk2>>(state, grid(44, 44, 1));
+}
+BENCHMARK(BM_M_strong_44x44x640)->Iterations(10)->Repetitions(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_weak_22x44_per_rank(benchmark::State& state) { steps(state, grid(22 * ranks(), 44, 1)); }
 BENCHMARK(BM_weak_22x44_per_rank)->Iterations(40)->Repetitions(3)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -95,6 +95,11 @@ class Exchange {
   /// block along x and y, corners included.
   virtual void halo(std::span<double* const> arrays, int depth) = 0;
   static constexpr int max_depth = 2;
+  /// halo(arrays, depth) in two halves, so that work reading only the block's own columns
+  /// can run while the ghosts are on their way: begin starts the exchange, end completes
+  /// it (no other call in between). By default begin does all of it.
+  virtual void halo_begin(std::span<double* const> arrays, int depth) { halo(arrays, depth); }
+  virtual void halo_end() {}
   /// Per-column arrays (`per_column` values per column, global column order): every
   /// process's owned entries copied to every process.
   virtual void share_columns(std::span<double* const> arrays, std::size_t per_column) = 0;

@@ -66,6 +66,7 @@ class CartesianExchange final : public hydro::Exchange {
         largest = std::max(largest, slabs_[a][d - 1][0].size());
       }
     for (auto& buf : buffers_) buf.reserve(11 * largest * static_cast<std::size_t>(nz_));
+    pending_arrays_.reserve(32);  // more than any engine exchanges at once
   }
   ~CartesianExchange() override { MPI_Comm_free(&cart_); }
   CartesianExchange(const CartesianExchange&) = delete;
@@ -102,9 +103,32 @@ class CartesianExchange final : public hydro::Exchange {
   }
 
   void halo(std::span<double* const> arrays, int depth) override {
+    halo_begin(arrays, depth);
+    halo_end();
+  }
+  /// Posts the exchange along the first divided axis; halo_end waits for it and does the
+  /// second (which carries the first's ghosts for the corners, so it cannot start earlier).
+  void halo_begin(std::span<double* const> arrays, int depth) override {
+    pending_arrays_.assign(arrays.begin(), arrays.end());
+    pending_depth_ = depth;
+    pending_axis_ = -1;
     if (arrays.empty()) return;
-    for (int a = 0; a < 2; ++a)
-      if (dims_[a] > 1) halo_along(a, arrays, depth);
+    for (int a = 0; a < 2 && pending_axis_ < 0; ++a)
+      if (dims_[a] > 1) {
+        post_along(a, arrays, depth);
+        pending_axis_ = a;
+      }
+  }
+  void halo_end() override {
+    if (pending_axis_ < 0) return;
+    const std::span<double* const> arrays(pending_arrays_);
+    finish_along(pending_axis_, arrays, pending_depth_);
+    for (int a = pending_axis_ + 1; a < 2; ++a)
+      if (dims_[a] > 1) {
+        post_along(a, arrays, pending_depth_);
+        finish_along(a, arrays, pending_depth_);
+      }
+    pending_axis_ = -1;
   }
 
   void share_columns(std::span<double* const> arrays, std::size_t per_column) override {
@@ -216,7 +240,9 @@ class CartesianExchange final : public hydro::Exchange {
             slab(a, b.begin[a] - d, b.begin[a], pad), slab(a, b.end[a], b.end[a] + d, pad)};
   }
 
-  void halo_along(int a, std::span<double* const> arrays, int d) {
+  /// The exchange along axis a at depth d: posted (the edges packed, sends and receives
+  /// started), then finished (waited for, the ghosts unpacked).
+  void post_along(int a, std::span<double* const> arrays, int d) {
     const std::size_t nz = static_cast<std::size_t>(nz_);
     const Slabs& s = slabs_[a][d - 1];
     const std::size_t n = s[send_low].size() * nz * arrays.size();
@@ -224,13 +250,16 @@ class CartesianExchange final : public hydro::Exchange {
     copy_columns(arrays, s[send_low], nz, buffers_[0].data(), true);
     copy_columns(arrays, s[send_high], nz, buffers_[1].data(), true);
     // tag 0: fills the receiver's high ghosts, tag 1: its low ghosts
-    MPI_Request req[4];
     const int count = static_cast<int>(n);
-    MPI_Irecv(buffers_[2].data(), count, MPI_DOUBLE, low_[a], 1, cart_, &req[0]);
-    MPI_Irecv(buffers_[3].data(), count, MPI_DOUBLE, high_[a], 0, cart_, &req[1]);
-    MPI_Isend(buffers_[0].data(), count, MPI_DOUBLE, low_[a], 0, cart_, &req[2]);
-    MPI_Isend(buffers_[1].data(), count, MPI_DOUBLE, high_[a], 1, cart_, &req[3]);
-    complete(req, 4);
+    MPI_Irecv(buffers_[2].data(), count, MPI_DOUBLE, low_[a], 1, cart_, &requests_[0]);
+    MPI_Irecv(buffers_[3].data(), count, MPI_DOUBLE, high_[a], 0, cart_, &requests_[1]);
+    MPI_Isend(buffers_[0].data(), count, MPI_DOUBLE, low_[a], 0, cart_, &requests_[2]);
+    MPI_Isend(buffers_[1].data(), count, MPI_DOUBLE, high_[a], 1, cart_, &requests_[3]);
+  }
+  void finish_along(int a, std::span<double* const> arrays, int d) {
+    const std::size_t nz = static_cast<std::size_t>(nz_);
+    const Slabs& s = slabs_[a][d - 1];
+    complete(requests_.data(), 4);
     copy_columns(arrays, s[recv_low], nz, buffers_[2].data(), false);
     copy_columns(arrays, s[recv_high], nz, buffers_[3].data(), false);
   }
@@ -245,6 +274,10 @@ class CartesianExchange final : public hydro::Exchange {
   std::vector<std::vector<std::size_t>> columns_;  ///< every process's columns, ascending
   std::array<std::array<Slabs, ghosts>, 2> slabs_;  ///< [axis][depth - 1]
   std::array<std::vector<double>, 4> buffers_;
+  std::array<MPI_Request, 4> requests_{};
+  // the exchange between halo_begin and halo_end: its arrays, depth and posted axis (-1: none)
+  std::vector<double*> pending_arrays_;
+  int pending_depth_ = 1, pending_axis_ = -1;
   std::vector<double> recv_;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <memory>
 #include <span>
 #include <string>
@@ -26,6 +27,8 @@ void SHAKEN_MUSCL::decompose(std::shared_ptr<Exchange> x) {
   mine_ = columns_around(comm_->counts(), comm_->block(), 0);
   near1_ = columns_around(comm_->counts(), comm_->block(), 1);
   near2_ = columns_around(comm_->counts(), comm_->block(), Exchange::max_depth);
+  ring2_.clear();
+  std::set_difference(near2_.begin(), near2_.end(), mine_.begin(), mine_.end(), std::back_inserter(ring2_));
 }
 
 SHAKEN_MUSCL_TEMPLATE
@@ -36,10 +39,10 @@ void SHAKEN_MUSCL::gather_fields() {
 }
 
 SHAKEN_MUSCL_TEMPLATE
-void SHAKEN_MUSCL::halo(std::array<Array, nf>& U, int depth) {
+void SHAKEN_MUSCL::halo_begin(std::array<Array, nf>& U, int depth) {
   std::array<double*, nf> a{};
   for (int f = 0; f < nf; ++f) a[f] = U[f].data();
-  comm_->halo(a, depth);
+  comm_->halo_begin(a, depth);
 }
 
 SHAKEN_MUSCL_TEMPLATE

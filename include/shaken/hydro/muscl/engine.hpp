@@ -246,17 +246,23 @@ class MusclEngine {
   // more instructions; its outputs are only stored, so no rounding changes)
   template <class T>
   [[gnu::flatten]] void cell_primitives(const std::array<Array, nf>& U, std::size_t i);
-  /// The per-cell pass on this process's columns and those two deep around them (their
-  /// conserved fields exchanged first), the gradients on those one deep.
+  /// The per-cell pass on this process's columns and those two deep around them, the
+  /// gradients on those one deep. The conserved fields of the columns around are exchanged
+  /// while the pass runs on the process's own columns (muscl/decomposition.hpp).
   void primitives(std::array<Array, nf>& U) {
-    halo(U, Exchange::max_depth);
+    halo_begin(U, Exchange::max_depth);
     const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-    for (std::size_t c : near2_) {
-      const std::size_t b = cols_[c].base;
-      simd::for_batches<Width>(b, b + nz, [&](std::size_t i, auto x) {
-        cell_primitives<decltype(x)>(U, i);
-      });
-    }
+    const auto pass = [&](const std::vector<std::size_t>& columns) {
+      for (std::size_t c : columns) {
+        const std::size_t b = cols_[c].base;
+        simd::for_batches<Width>(b, b + nz, [&](std::size_t i, auto x) {
+          cell_primitives<decltype(x)>(U, i);
+        });
+      }
+    };
+    pass(mine_);
+    comm_->halo_end();
+    pass(ring2_);
     if constexpr (D > 1) cell_gradients();
   }
   double stable_dt();
@@ -311,8 +317,9 @@ class MusclEngine {
   void apply_floors();
   void smooth_low_density();
   void check_finite();
-  /// The ghost columns, `depth` deep, of the conserved fields.
-  void halo(std::array<Array, nf>& U, int depth);
+  /// The ghost columns, `depth` deep, of the conserved fields: started (Exchange::halo_begin;
+  /// comm_->halo_end() completes it).
+  void halo_begin(std::array<Array, nf>& U, int depth);
   /// The mean over all columns of walls_ (plate, ceiling), added in column order.
   WallStress mean_walls();
   /// body(i) for every cell of this process's columns, in index order.
@@ -339,11 +346,11 @@ class MusclEngine {
   std::array<std::array<std::vector<double>, nf>, 3> planes_;
   using Faces = void (MusclEngine::*)(const LB&, const std::size_t (&)[4], int, int, double);
   std::array<Faces, D> faces_{};  // FromParams: the chosen instantiation per axis
-  // the processes of a decomposed run (Alone: this one); this process's columns and those
-  // one and two deep around them; per-column wall stresses and floor mass of the current
+  // the processes of a decomposed run (Alone: this one); this process's columns, those
+  // one and two deep around them, and the latter without its own; per-column wall stresses and floor mass of the current
   // evaluation and stage
   std::shared_ptr<Exchange> comm_;
-  std::vector<std::size_t> mine_, near1_, near2_;
+  std::vector<std::size_t> mine_, near1_, near2_, ring2_;  // ring2_: near2_ without mine_
   std::vector<double> walls_, floor_cols_;
   double cv_ = 1.5;
   WallStress wall_now_{};
