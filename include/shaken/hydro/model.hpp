@@ -206,7 +206,7 @@ struct JenkinsRichman {
     const T cnu = rounded(c * nu);
     const T Z = rounded(T(1.0) + rounded(cnu * ch));
     const T ndZ = rounded(cnu * rounded(ch + nu_dchi));
-    return rounded(t * rounded(Z + ndZ)) + rounded(rounded(t * Z) * rounded(Z * T(1.0 / cv(prm))));
+    return rounded(t * rounded(Z + ndZ)) + rounded(rounded(rounded(t * Z) * Z) * T(1.0 / cv(prm)));
   }
   template <class T>
   static T cooling_bound_of(const T& nu, const T& ch, const T& sqrt_t, const Params& prm) noexcept {

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
@@ -109,6 +110,8 @@ class CartesianExchange final : public hydro::Exchange {
   /// Posts the exchange along the first divided axis; halo_end waits for it and does the
   /// second (which carries the first's ghosts for the corners, so it cannot start earlier).
   void halo_begin(std::span<double* const> arrays, int depth) override {
+    if (pending_axis_ >= 0)  // its requests would be overwritten
+      throw std::logic_error("shaken::mpi: halo_begin while another exchange is pending");
     pending_arrays_.assign(arrays.begin(), arrays.end());
     pending_depth_ = depth;
     pending_axis_ = -1;

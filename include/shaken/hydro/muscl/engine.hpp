@@ -346,11 +346,11 @@ class MusclEngine {
   std::array<std::array<std::vector<double>, nf>, 3> planes_;
   using Faces = void (MusclEngine::*)(const LB&, const std::size_t (&)[4], int, int, double);
   std::array<Faces, D> faces_{};  // FromParams: the chosen instantiation per axis
-  // the processes of a decomposed run (Alone: this one); this process's columns, those
-  // one and two deep around them, and the latter without its own; per-column wall stresses and floor mass of the current
-  // evaluation and stage
+  // the processes of a decomposed run (Alone: this one); this process's columns (mine_),
+  // those one and two deep around them (near1_, near2_), and near2_ without mine_ (ring2_)
   std::shared_ptr<Exchange> comm_;
-  std::vector<std::size_t> mine_, near1_, near2_, ring2_;  // ring2_: near2_ without mine_
+  std::vector<std::size_t> mine_, near1_, near2_, ring2_;
+  // per column: the wall stresses of the current evaluation, the floor's mass of the stage
   std::vector<double> walls_, floor_cols_;
   double cv_ = 1.5;
   WallStress wall_now_{};

@@ -119,7 +119,7 @@ double MusclEngine<D, Model, Stepper, Width, Policies>::step_imex(double t_stop,
     if (!imex_detail::explicit_rate_used<S>(i)) continue;
     if (!unchanged) primitives(U);
     evaluate_rhs(gravity(S::c[si] == 0.0 ? t : t + S::c[si] * dt));
-    std::swap(rhs_, erate_[si]);  // (evaluate_rhs refills rhs_ whole)
+    std::swap(rhs_, erate_[si]);  // (evaluate_rhs refills rhs_ in this process's cells)
     acc.plate += S::explicit_b[si] * wall_now_.plate;
     acc.ceiling += S::explicit_b[si] * wall_now_.ceiling;
   }
