@@ -131,6 +131,24 @@ void fault_everywhere(Solver& s, const std::string& what) {
   check(lo == hi, what + ": the fault thrown at the same step on every rank");
 }
 
+/// A solver restored from got's whole state and divided over the transposed process grid
+/// (3-D; 2-D: MPI_Dims_create's), run on to t beside want (rank 0's undecomposed solver, or
+/// null) and compared; then the fault check on it.
+template <class Solver>
+void restored_and_continued(const typename Solver::ParamsType& p, const Solver& got, Solver* want,
+                            std::array<int, 2> dims, double t, const std::string& what) {
+  constexpr int D = Solver::grid_dim;
+  Solver again(p);
+  again.restore(got.state());
+  const auto& g = again.grid();
+  const std::array<int, 2> other = D == 3 ? std::array<int, 2>{dims[1], dims[0]} : std::array<int, 2>{0, 0};
+  again.decompose(std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, hy::horizontal_counts(g), g.nz(), other));
+  if (want) want->advance_to(t);
+  again.advance_to(t);
+  compare(again, want, what + ", restored and continued", false);
+  fault_everywhere(again, what);
+}
+
 /// MPI started, the rank and size kept.
 inline void start(int& argc, char**& argv) {
   int provided = 0;  // the solvers' threads never call MPI (core/team.hpp: Team::single)

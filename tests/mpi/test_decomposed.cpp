@@ -50,15 +50,7 @@ void run_case(std::array<int, 2> dims, int threads, bool conservative, bool budg
     compare(got, w, what + ", sample " + std::to_string(j));
   }
   check(got.steps() > 100, what + ": a run of some steps (" + std::to_string(got.steps()) + ")");
-  // restored from the whole state (3-D: on the transposed process grid), and continued
-  Solver again(p);
-  again.restore(got.state());
-  const std::array<int, 2> other = D == 3 ? std::array<int, 2>{dims[1], dims[0]} : std::array<int, 2>{0, 0};
-  again.decompose(std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, hy::horizontal_counts(g), g.nz(), other));
-  if (want) want->advance_to(t0 + 0.1 / f);
-  again.advance_to(t0 + 0.1 / f);
-  compare(again, w, what + ", restored and continued", false);
-  fault_everywhere(again, what);
+  restored_and_continued(p, got, want ? &*want : nullptr, dims, t0 + 0.1 / f, what);
 }
 
 }  // namespace

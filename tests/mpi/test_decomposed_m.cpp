@@ -55,15 +55,7 @@ int run_case(std::array<int, 2> dims, bool smoothing, const std::string& stepper
   }
   check(got.steps() > 20, what + ": a run of some steps (" + std::to_string(got.steps()) + ")");
   check(got.diagnostics().density_floor.count > 0, what + ": the density floor acted");
-  // restored from the whole state (3-D: on the transposed process grid), and continued
-  Solver again(p);
-  again.restore(got.state());
-  const std::array<int, 2> other = D == 3 ? std::array<int, 2>{dims[1], dims[0]} : std::array<int, 2>{0, 0};
-  again.decompose(std::make_shared<shaken::mpi::CartesianExchange>(MPI_COMM_WORLD, hy::horizontal_counts(g), g.nz(), other));
-  if (want) want->advance_to(t0 + 0.06 / f);
-  again.advance_to(t0 + 0.06 / f);
-  compare(again, w, what + ", restored and continued", false);
-  fault_everywhere(again, what);
+  restored_and_continued(p, got, want ? &*want : nullptr, dims, t0 + 0.06 / f, what);
   return 1;
 }
 
