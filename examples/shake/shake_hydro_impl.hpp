@@ -153,12 +153,8 @@ class HydroRun {
   void decompose() {
     auto x = grid_exchange(shaken::hydro::horizontal_counts(solver_.grid()), solver_.grid().nz());
     if (!x) return;
-    if constexpr (requires { solver_.decompose(x); }) {
-      solver_.decompose(std::move(x));
-      decomposed_ = true;
-    } else
-      throw shaken::InvalidParameter("mpirun -np", std::to_string(ranks().size),
-                                     "1 for this scheme (its grid is not divided over ranks)");
+    solver_.decompose(std::move(x));  // (both schemes' engines divide their grids)
+    decomposed_ = true;
   }
   /// The checkpoint payload, in order, through io::Save (Self const: this run, `st` its
   /// solver's state, `wall` its wall time so far, `dg` its diagnostics) or io::Load (into them).
