@@ -164,6 +164,7 @@ static void BM_M_3d_production(benchmark::State& state) {
   run(state, s, Stepper::stages);
 }
 BENCHMARK_TEMPLATE(BM_M_3d_production, step::SspRk2)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_M_3d_production, step::Ars222)->UseRealTime();
 
 // The closure kernel alone (p, μ, λ, κ, γ from n, T over SoA arrays), SIMD vs scalar
 // (the execution-width policies of core/simd.hpp).

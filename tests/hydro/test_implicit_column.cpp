@@ -6,9 +6,11 @@
 // and as h³ with two.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 #include "shaken/hydro/model.hpp"
@@ -265,4 +267,104 @@ TEST_CASE("implicit column: a cell below the density floor keeps a velocity of t
     for (std::size_t b = 0; b < D; ++b) umax = std::max(umax, std::abs(r[1 + b][i] / r[0][i]));
   CHECK(U[0][k] == n_low);
   for (std::size_t b = 0; b < D; ++b) CHECK(std::abs(U[1 + b][k] / U[0][k]) < 2.0 * umax);
+}
+
+namespace {
+
+/// Lane l's column of a batch test in Dd dimensions: a layer whose shape moves with l.
+template <int Dd>
+std::array<std::vector<double>, Dd + 2> lane_state(std::size_t l) {
+  std::array<std::vector<double>, Dd + 2> U;
+  for (auto& f : U) f.assign(nz, 0.0);
+  const double s = static_cast<double>(l);
+  for (std::size_t k = 0; k < nz; ++k) {
+    const double z = x_of(k);
+    const double n = 0.3 + 0.05 * s + 0.5 * std::exp(-0.5 * (z - 2.0 - 0.3 * s) * (z - 2.0 - 0.3 * s));
+    double ke = 0.0;
+    U[0][k] = n;
+    for (int a = 0; a < Dd; ++a) {
+      const double u = 0.3 * std::sin(0.9 * z + a + 0.4 * s) - (a == Dd - 1 ? 0.1 : 0.0);
+      U[1 + static_cast<std::size_t>(a)][k] = n * u;
+      ke += u * u;
+    }
+    U[Dd + 1][k] = n * (0.5 * ke + 1.5 * (0.8 + 0.1 * s + 0.6 * std::tanh(z - 4.0)));
+  }
+  return U;
+}
+
+/// A batch of columns: each lane's result depends on its own column only (the same bits
+/// whichever lane it takes and whatever the other lanes hold, and lanes past `count`
+/// write nothing), and equals the one-column stage to round-off (the batch's closures
+/// take exp and log from xsimd, the scalar ones from the C library).
+template <int Dd>
+void check_batch_lanes() {
+  using B = shaken::simd::Batches<>::batch;
+  using Batch = muscl::ImplicitColumns<Dd, Spheres, shaken::simd::Batches<>, B>;
+  constexpr std::size_t L = Batch::lanes;
+  static_assert(L > 1);
+  const Spheres::Params prm;
+  const typename Batch::Constants k{dz, Spheres::cv(prm), 1e-5, 1e-10, &prm};
+  using F = std::array<std::vector<double>, Dd + 2>;
+  const auto ptrs = [](auto& U) {
+    std::array<std::remove_reference_t<decltype(U[0].data())>, Dd + 2> p{};
+    for (std::size_t f = 0; f < Dd + 2; ++f) p[f] = U[f].data();
+    return p;
+  };
+  std::vector<F> r(L), one(L);
+  std::array<WallStress, L> w_one;
+  muscl::ImplicitColumn<Dd, Spheres> column;
+  column.resize(nz);
+  for (std::size_t l = 0; l < L; ++l) {
+    r[l] = lane_state<Dd>(l);
+    one[l] = r[l];
+    const F& rl = r[l];
+    w_one[l] = column.solve(ptrs(rl), ptrs(one[l]), nz, 0.05, k);
+  }
+  Batch batch;
+  batch.resize(nz);
+  // lane l solves column src(l): in order, in reverse, and with the last lanes repeating
+  const auto run = [&](auto src, std::size_t count, std::vector<F>& out, std::array<WallStress, L>& w) {
+    std::array<typename Batch::In, L> in;
+    std::array<typename Batch::Out, L> o;
+    out.assign(L, F{});
+    for (std::size_t l = 0; l < L; ++l) {
+      for (auto& f : out[l]) f.assign(nz, -7.0);  // a sentinel the unused lanes must keep
+      const F& rs = r[src(l)];
+      in[l] = ptrs(rs);
+      o[l] = ptrs(out[l]);
+    }
+    w = batch.solve(in, o, count, nz, 0.05, k);
+  };
+  std::vector<F> fwd, rev, part;
+  std::array<WallStress, L> wf, wr, wp;
+  run([](std::size_t l) { return l; }, L, fwd, wf);
+  run([](std::size_t l) { return L - 1 - l; }, L, rev, wr);
+  run([](std::size_t l) { return std::min(l, L - 2); }, L - 1, part, wp);
+  double worst = 0.0;
+  for (std::size_t c = 0; c < L; ++c) {
+    CAPTURE(c);
+    const std::size_t lr = L - 1 - c;
+    for (std::size_t f = 0; f < Dd + 2; ++f)
+      for (std::size_t i = 0; i < nz; ++i) {
+        REQUIRE(rev[lr][f][i] == fwd[c][f][i]);
+        if (c < L - 1)
+          REQUIRE(part[c][f][i] == fwd[c][f][i]);
+        else
+          REQUIRE(part[c][f][i] == -7.0);
+        worst = std::max(worst, std::abs(fwd[c][f][i] - one[c][f][i]) / (std::abs(one[c][f][i]) + 1e-3));
+      }
+    CHECK(wr[lr].plate == wf[c].plate);
+    CHECK(wr[lr].ceiling == wf[c].ceiling);
+    CHECK(wf[c].plate == doctest::Approx(w_one[c].plate).epsilon(1e-12));
+    CHECK(wf[c].ceiling == doctest::Approx(w_one[c].ceiling).epsilon(1e-12));
+  }
+  MESSAGE("largest relative difference from the one-column stage: " << worst);
+  CHECK(worst < 1e-14);  // measured 3.4e-16 (2-D), 2.9e-16 (3-D)
+}
+
+}  // namespace
+
+TEST_CASE("implicit columns: each lane of a batch is its own column's stage, 2-D and 3-D") {
+  check_batch_lanes<2>();
+  check_batch_lanes<3>();
 }

@@ -232,12 +232,13 @@ class MusclEngine {
   /// U ← U⁰ + Δt Σ_{j<i} (A_ij E_j + Ã_ij I_j): stage i's explicit part (IMEX).
   void imex_stage_value(int i, double dt)
     requires imex;
-  /// The implicit solve of stage i, column by column; I_i from its result; the walls'
-  /// implicit Π_zz (mean over the columns).
+  /// The implicit solve of stage i, a column at a time in 1-D and a batch of columns (one
+  /// per lane) in 2-D/3-D; I_i from its result; the walls' implicit Π_zz (mean over the
+  /// columns).
   WallStress imex_implicit_solve(int i, double dt)
     requires imex;
   std::array<std::array<Array, nf>, imex ? stages : 0> erate_, irate_;  // E_j, I_j
-  ImplicitColumn<D, Model, Width> implicit_;
+  ImplicitColumns<D, Model, Width, std::conditional_t<D == 1, double, typename Width::batch>> implicit_;
 
  public:
 
