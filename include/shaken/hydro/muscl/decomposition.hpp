@@ -64,7 +64,7 @@ WallStress SHAKEN_MUSCL::mean_walls() {
 /// j, periodic), each as batches over the heights, and as soon as the faces on both sides of
 /// a column are known, its divergence (the left face's flux added first, as on a line).
 SHAKEN_MUSCL_TEMPLATE
-template <int A>
+template <int A, DivergenceInto Into>
 void SHAKEN_MUSCL::column_faces() {
   static_assert(A < vz);
   const std::array<int, 2> counts = horizontal_counts(grid_);
@@ -101,7 +101,7 @@ void SHAKEN_MUSCL::column_faces() {
       if (j > blk.begin[A]) {
         const std::size_t cell = base_at(j - 1, o);
         for (int f = 0; f < nf; ++f)
-          add_face_divergence(rhs_[f].data() + cell, nz, planes_[static_cast<std::size_t>(prev)][f].data(),
+          add_face_divergence<Into>(rhs_[f].data() + cell, nz, planes_[static_cast<std::size_t>(prev)][f].data(),
                               planes_[static_cast<std::size_t>(slot)][f].data(), inv_h);
       }
       prev = slot;

@@ -269,20 +269,22 @@ class MusclEngine {
   double stable_dt();
   void cell_gradients();
   void evaluate_rhs(double geff);
-  /// The face fluxes along axis A into rhs_: this process's columns, one line each along z,
-  /// column faces along the horizontal axes (muscl/decomposition.hpp).
-  template <int A>
+  /// The face fluxes along axis A into rhs_ (added, or Assign for the first sweep of an
+  /// evaluation): this process's columns, one line each along z, column faces along the
+  /// horizontal axes (muscl/decomposition.hpp).
+  template <int A, DivergenceInto Into = Accumulate>
   void sweep() {
     if constexpr (A == vz) {
-      for (std::size_t c : mine_) line(cols_[c].base);
+      for (std::size_t c : mine_) line<Into>(cols_[c].base);
     } else {
-      column_faces<A>();
+      column_faces<A, Into>();
     }
   }
   void fill_line_buffers(std::size_t start);
   /// The vertical line of the column at `start`: its faces, the walls, the divergence.
+  template <DivergenceInto Into>
   void line(std::size_t start);
-  template <int A>
+  template <int A, DivergenceInto Into>
   void column_faces();
   /// The face fluxes of faces(s) j = j0 ... j1 - 1 into lb.flux at j: batches, then a
   /// scalar tail (muscl/face_flux.hpp, FaceCells). Along z the faces of one line buffer

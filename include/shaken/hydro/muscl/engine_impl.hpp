@@ -164,17 +164,41 @@ void SHAKEN_MUSCL::cell_primitives(const std::array<Array, nf>& U, std::size_t i
 SHAKEN_MUSCL_TEMPLATE
 double SHAKEN_MUSCL::stable_dt() {
   const auto& mc = prm_.muscl;
+  // the three rates' maxima over this process's cells, on batches of cells (maxima are
+  // exact in any order; a NaN rate is passed over, as the check after the step finds it)
+  using B = typename Width::batch;
+  B adv_b(0.0), diff_b(0.0), cool_b(0.0);
   double adv = 0.0, diff = 0.0, cool = 0.0;
-  for_my_cells([&](std::size_t i) {
-    const double c = cf_.c[i];
-    double s = 0.0;
-    for (int a = 0; a < D; ++a) s += (std::abs(cf_.u[a][i]) + c) / grid_.spacing[a];
-    adv = std::max(adv, s);
-    if constexpr (Model::has_transport) {
-      diff = std::max(diff, std::max(cf_.kap[i] / cv_, 2.0 * cf_.mu[i] + cf_.lam[i]) / cf_.n[i]);
-      cool = std::max(cool, cf_.gam[i] / (cv_ * cf_.n[i] * cf_.T[i]));
-    }
-  });
+  const auto nz = static_cast<std::size_t>(grid_.nz());
+  for (std::size_t col : mine_) {
+    const std::size_t b0 = cols_[col].base;
+    simd::for_batches<Width>(b0, b0 + nz, [&](std::size_t i, auto x) {
+      using T = decltype(x);
+      using std::abs;  // (xsimd::abs by argument-dependent lookup)
+      const T c = simd::load<T>(cf_.c.data() + i);
+      T s(0.0);
+      for (int a = 0; a < D; ++a) s = s + (abs(simd::load<T>(cf_.u[a].data() + i)) + c) / T(grid_.spacing[a]);
+      T dr(0.0), cr(0.0);
+      if constexpr (Model::has_transport) {
+        const T n = simd::load<T>(cf_.n.data() + i);
+        const T kap = simd::load<T>(cf_.kap.data() + i), mu = simd::load<T>(cf_.mu.data() + i);
+        dr = simd::vmax(kap / T(cv_), T(2.0) * mu + simd::load<T>(cf_.lam.data() + i)) / n;
+        cr = simd::load<T>(cf_.gam.data() + i) / (T(cv_) * n * simd::load<T>(cf_.T.data() + i));
+      }
+      if constexpr (std::is_same_v<T, B>) {
+        adv_b = simd::vmax(s, adv_b);
+        diff_b = simd::vmax(dr, diff_b);
+        cool_b = simd::vmax(cr, cool_b);
+      } else {
+        adv = simd::vmax(s, adv);
+        diff = simd::vmax(dr, diff);
+        cool = simd::vmax(cr, cool);
+      }
+    });
+  }
+  adv = std::max(adv, simd::Io<B>::reduce_max(adv_b));
+  diff = std::max(diff, simd::Io<B>::reduce_max(diff_b));
+  cool = std::max(cool, simd::Io<B>::reduce_max(cool_b));
   std::array<double, 3> rates{adv, diff, cool};  // exact in any order
   comm_->max(rates);
   std::tie(adv, diff, cool) = std::tuple{rates[0], rates[1], rates[2]};
@@ -224,8 +248,13 @@ void SHAKEN_MUSCL::cell_gradients() {
 
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::evaluate_rhs(double geff) {
-  for (auto& r : rhs_) for_my_cells([&](std::size_t i) { r[i] = 0.0; });
-  static_for<D>([&](auto ax) { sweep<ax>(); });
+  // the first sweep writes every cell of this process's columns: no zeroing pass
+  static_for<D>([&](auto ax) {
+    if constexpr (ax == 0)
+      sweep<ax, Assign>();
+    else
+      sweep<ax, Accumulate>();
+  });
   // sources: gravity and collisional cooling
   for_my_cells([&](std::size_t i) {
     rhs_[Fi::uz][i] -= cf_.n[i] * geff;
@@ -256,6 +285,7 @@ void SHAKEN_MUSCL::fill_line_buffers(std::size_t start) {
 }
 
 SHAKEN_MUSCL_TEMPLATE
+template <DivergenceInto Into>
 void SHAKEN_MUSCL::line(std::size_t start) {
   const int m = grid_.nz();
   const double h = grid_.spacing[vz];
@@ -273,7 +303,7 @@ void SHAKEN_MUSCL::line(std::size_t start) {
     walls_[2 * col + static_cast<std::size_t>(side)] = pi_zz;
   }
   const double inv_h = 1.0 / h;
-  for (int f = 0; f < nf; ++f) add_divergence(rhs_[f].data() + start, 1, m, flux_[f].data(), inv_h);
+  for (int f = 0; f < nf; ++f) add_divergence<Into>(rhs_[f].data() + start, m, flux_[f].data(), inv_h);
 }
 
 /// The optional low-density smoothing of u and T (MusclControls::smoothing): [RC]'s blend
