@@ -23,8 +23,8 @@
 // The stage is written once over a number type T. T = double solves one column (the 1-D
 // grid; the coefficient pass then runs on batches of cells). T = an xsimd batch solves as
 // many columns as it has lanes, each lane one column with the operations of the scalar
-// solve (2-D and 3-D: the columns of a grid are independent, and the Thomas elimination,
-// a serial chain of divisions along z, then runs on all lanes at once). A lane's result
+// solve (2-D and 3-D: the columns of a grid are independent, and the elimination, a
+// serial chain of divisions along z, then runs on all lanes at once). A lane's result
 // depends on its own column only, so which columns share a batch changes no bit: a
 // decomposed run, whose batches follow its block, equals the one-process run.
 
