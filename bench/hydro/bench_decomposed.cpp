@@ -67,7 +67,7 @@ void BM_strong_44x44x641(benchmark::State& state) { steps(state, grid(44, 44, st
 BENCHMARK(BM_strong_44x44x641)->Arg(1)->Arg(2)->Iterations(40)->Repetitions(3)->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// scheme M (one thread: its sweeps are not threaded); cells count 2 stages per step
+// scheme M, one thread per rank; cells count 2 stages per step
 void BM_M_strong_44x44x640(benchmark::State& state) {
   steps<Solver<3, model::Spheres, scheme::Muscl, step::SspRk2>>(state, grid(44, 44, 1));
 }

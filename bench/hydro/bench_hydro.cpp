@@ -156,15 +156,14 @@ static void BM_M_column_cycle(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_M_column_cycle, step::SspRk2)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_M_column_cycle, step::Ars222)->Unit(benchmark::kMillisecond);
 
-// Scheme M on the 3-D production grid (11 x 11 x 1280 cells; one thread: scheme M has no
-// threaded path).
+// Scheme M on the 3-D production grid (11 x 11 x 1280 cells; range(0) threads).
 template <class Stepper>
 static void BM_M_3d_production(benchmark::State& state) {
-  Solver<3, model::Spheres, scheme::Muscl, Stepper> s(production<3>(1));
+  Solver<3, model::Spheres, scheme::Muscl, Stepper> s(production<3>(static_cast<int>(state.range(0))));
   run(state, s, Stepper::stages);
 }
-BENCHMARK_TEMPLATE(BM_M_3d_production, step::SspRk2)->UseRealTime();
-BENCHMARK_TEMPLATE(BM_M_3d_production, step::Ars222)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_M_3d_production, step::SspRk2)->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_M_3d_production, step::Ars222)->Arg(1)->Arg(2)->UseRealTime();
 
 // The closure kernel alone (p, μ, λ, κ, γ from n, T over SoA arrays), SIMD vs scalar
 // (the execution-width policies of core/simd.hpp).

@@ -99,7 +99,7 @@ struct HydroOptions : PointOptions {
   double lab_dz = 0.25;                  ///< lab-frame output grid spacing
   /// n, u, T on every point at every K-th sample (fields/, fields.xmf; fields.hpp); 0 = never
   int fields_every = 0;
-  /// Threads over the columns of a 2-D/3-D grid (scheme R). Not part of run.json: the results
+  /// Threads over the columns of a 2-D/3-D grid (both schemes). Not part of run.json: the results
   /// do not depend on it (tests/hydro/test_dims.cpp checks 2 threads == 1 thread bit for bit).
   int threads = 1;
 };
@@ -204,7 +204,7 @@ inline const auto& hydro_table() {
              "scheme R: kappa2 in [0, 0.5] of the sensor-switched second-difference dissipation of T (0 = off; "
              "docs/hydro.md)",
              scheme_r, 0, 0, zero),
-      option("threads", nullptr, SHAKE_MEMBER(threads), "threads over the columns of a 2-D/3-D grid (scheme R)",
+      option("threads", nullptr, SHAKE_MEMBER(threads), "threads over the columns of a 2-D/3-D grid",
              no_json, 1, max_threads));
   return table;
 }

@@ -234,3 +234,56 @@ TEST_CASE("primitive_field: n, u and T of every point, both schemes, 1-D to 3-D"
   check_primitive_fields(m1, true);
   check_primitive_fields(m3, true);
 }
+
+namespace {
+/// Scheme M with 1, 2 and 5 threads on a layer with lateral noise, the optional smoothing
+/// and a density floor that acts: every field and counter equal bit for bit.
+template <int D, class Stepper>
+void check_muscl_threads() {
+  using S = Solver<D, model::Spheres, scheme::Muscl, Stepper>;
+  Params<D, model::Spheres> q;
+  q.shaking = shaken::Shaking::from_S_Gamma(8.0, 2.84, 4.30);
+  q.Lz = 20.0;
+  q.dz = 0.25;
+  if constexpr (D == 3) {
+    q.box = {6.0, 8.0};  // 3 x 4 columns: unequal shares (3, 3, 2, 2, 2) over five threads
+  } else {
+    q.box = {9.0};
+    q.dx = {1.0};  // one line of 9 columns, cut into one segment per thread
+  }
+  q.muscl.smoothing = true;
+  q.muscl.density_floor = 2e-3;  // acts in the dilute top
+  q.threads = 1;
+  S one(q);
+  q.threads = 2;
+  S two(q);
+  q.threads = 5;  // more threads than cores
+  S five(q);
+  for (int i = 0; i < 150; ++i) {
+    one.step();
+    two.step();
+    five.step();
+  }
+  for (auto* s : {&two, &five}) {
+    for (int f = 0; f < D + 2; ++f) {
+      CAPTURE(f);
+      CHECK(one.state().fields[f] == s->state().fields[f]);
+    }
+    CHECK(one.state().dt == s->state().dt);
+    CHECK(one.state().plate_stress_integral == s->state().plate_stress_integral);
+    CHECK(one.wall_stress().plate == s->wall_stress().plate);
+    CHECK(one.diagnostics().density_floor.count == s->diagnostics().density_floor.count);
+    CHECK(one.diagnostics().density_floor.first_cell == s->diagnostics().density_floor.first_cell);
+    CHECK(one.diagnostics().negative_T.count == s->diagnostics().negative_T.count);
+    CHECK(one.engine().floor_mass_added() == s->engine().floor_mass_added());
+  }
+  CHECK(one.diagnostics().density_floor.count > 0);  // the floor path was exercised
+}
+}  // namespace
+
+TEST_CASE("scheme M: two and five threads give the one-thread state bit for bit (2-D and 3-D, both steppers)") {
+  check_muscl_threads<2, step::SspRk2>();
+  check_muscl_threads<3, step::SspRk2>();
+  check_muscl_threads<2, step::Ars222>();
+  check_muscl_threads<3, step::Ars222>();
+}

@@ -62,7 +62,10 @@ WallStress SHAKEN_MUSCL::mean_walls() {
 /// The faces along horizontal axis A of this process's columns: on each line of its block
 /// along A (positions b ... e - 1), the faces j = b ... e (face j between positions j - 1 and
 /// j, periodic), each as batches over the heights, and as soon as the faces on both sides of
-/// a column are known, its divergence (the left face's flux added first, as on a line).
+/// a column are known, its divergence (the left face's flux added first, as on a line). The
+/// threads share the lines; a 2-D grid's block has one line, cut into one segment per
+/// thread (the face between two segments computed by both, with the same bits: a face's
+/// batches run over its heights only).
 SHAKEN_MUSCL_TEMPLATE
 template <int A, DivergenceInto Into>
 void SHAKEN_MUSCL::column_faces() {
@@ -77,53 +80,70 @@ void SHAKEN_MUSCL::column_faces() {
     const int c = A == 0 ? q * counts[1] + o : o * counts[1] + q;
     return cols_[static_cast<std::size_t>(c)].base;
   };
-  LB pb{};  // the grid's arrays themselves (smoothing may have swapped them: taken here)
-  pb.buf[LB::kN] = cf_.n.data();
-  for (int b = 0; b < D; ++b) pb.buf[LB::kU + b] = cf_.u[b].data();
-  pb.buf[LB::kT] = cf_.T.data();
-  pb.buf[LB::kMu] = cf_.mu.data();
-  pb.buf[LB::kLam] = cf_.lam.data();
-  pb.buf[LB::kKap] = cf_.kap.data();
+  LB arrays{};  // the grid's arrays themselves (smoothing may have swapped them: taken here)
+  arrays.buf[LB::kN] = cf_.n.data();
+  for (int b = 0; b < D; ++b) arrays.buf[LB::kU + b] = cf_.u[b].data();
+  arrays.buf[LB::kT] = cf_.T.data();
+  arrays.buf[LB::kMu] = cf_.mu.data();
+  arrays.buf[LB::kLam] = cf_.lam.data();
+  arrays.buf[LB::kKap] = cf_.kap.data();
   for (int b = 0; b < D; ++b)
-    for (int c = 0; c < D; ++c) pb.grad[b][c] = cf_.grad[b][c].data();
-  const bool whole = blk.begin[A] == 0 && blk.end[A] == m;  // face m is face 0
-  for (int o = blk.begin[O]; o < blk.end[O]; ++o) {
-    int prev = -1;
-    for (int j = blk.begin[A]; j <= blk.end[A]; ++j) {
-      int slot = 0;
-      if (!(whole && j == blk.end[A])) {
-        slot = j == blk.begin[A] ? 0 : (prev == 1 ? 2 : 1);
-        const std::size_t base[4] = {base_at(j - 2, o), base_at(j - 1, o), base_at(j, o),
-                                     base_at(j + 1, o)};
-        for (int f = 0; f < nf; ++f) pb.flux[f] = planes_[static_cast<std::size_t>(slot)][f].data();
-        call_faces<A>(pb, base, 0, nz, h);
+    for (int c = 0; c < D; ++c) arrays.grad[b][c] = cf_.grad[b][c].data();
+  const int len = blk.extent(A), lines = blk.extent(O);
+  const int pieces = lines >= team_.size() ? 1 : team_.size();
+  const bool reuse = pieces == 1 && blk.begin[A] == 0 && blk.end[A] == m;  // face m is face 0
+  const std::ptrdiff_t units = static_cast<std::ptrdiff_t>(lines) * pieces;
+  team_.run(units > 1, [&](Team::Member& mem) {
+    auto& planes = scratch_[static_cast<std::size_t>(mem.index())].planes;
+    LB pb = arrays;
+    const Share us = mem.share(units);
+    for (std::ptrdiff_t u = us.begin; u < us.end; ++u) {
+      const int o = blk.begin[O] + static_cast<int>(u / pieces);
+      const Share seg = static_share(len, static_cast<int>(u % pieces), pieces);
+      const int j0 = blk.begin[A] + static_cast<int>(seg.begin), j1 = blk.begin[A] + static_cast<int>(seg.end);
+      if (j0 == j1) continue;
+      int prev = -1;
+      for (int j = j0; j <= j1; ++j) {
+        int slot = 0;
+        if (!(reuse && j == j1)) {
+          slot = j == j0 ? 0 : (prev == 1 ? 2 : 1);
+          const std::size_t base[4] = {base_at(j - 2, o), base_at(j - 1, o), base_at(j, o),
+                                       base_at(j + 1, o)};
+          for (int f = 0; f < nf; ++f) pb.flux[f] = planes[static_cast<std::size_t>(slot)][f].data();
+          call_faces<A>(pb, base, 0, nz, h);
+        }
+        if (j > j0) {
+          const std::size_t cell = base_at(j - 1, o);
+          for (int f = 0; f < nf; ++f)
+            add_face_divergence<Into>(rhs_[f].data() + cell, nz, planes[static_cast<std::size_t>(prev)][f].data(),
+                                      planes[static_cast<std::size_t>(slot)][f].data(), inv_h);
+        }
+        prev = slot;
       }
-      if (j > blk.begin[A]) {
-        const std::size_t cell = base_at(j - 1, o);
-        for (int f = 0; f < nf; ++f)
-          add_face_divergence<Into>(rhs_[f].data() + cell, nz, planes_[static_cast<std::size_t>(prev)][f].data(),
-                              planes_[static_cast<std::size_t>(slot)][f].data(), inv_h);
-      }
-      prev = slot;
     }
-  }
+  });
 }
 
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::apply_floors() {
   const auto& mc = prm_.muscl;
   const int nz = grid_.nz();
-  FloorHits dens, temp;
-  for (std::size_t c : mine_) {
-    const ColumnFloor r = column_density_floor<D>(st_.fields, cols_[c].base, nz, mc.density_floor,
+  // column by column (each floor reads and writes its own column only), per thread
+  std::vector<std::array<FloorHits, 2>> part(static_cast<std::size_t>(team_.size()));
+  for_columns(mine_, [&](int t, std::size_t c) {
+    auto& [d, tf] = part[static_cast<std::size_t>(t)];
+    const std::size_t b = cols_[c].base;
+    const ColumnFloor r = column_density_floor<D>(st_.fields, b, nz, mc.density_floor,
                                                   mc.temperature_floor, cv_, conserve_floor_mass_);
-    dens.add(r.hits);
+    d.add(r.hits);
     floor_cols_[2 * c] = r.added;
     floor_cols_[2 * c + 1] = r.returned;
-  }
-  for (std::size_t c : mine_) {
-    const std::size_t b = cols_[c].base;
-    temp.add(temperature_floor<D>(st_.fields, b, b + static_cast<std::size_t>(nz), mc.temperature_floor, cv_));
+    tf.add(temperature_floor<D>(st_.fields, b, b + static_cast<std::size_t>(nz), mc.temperature_floor, cv_));
+  });
+  FloorHits dens, temp;
+  for (const auto& [d, tf] : part) {
+    dens.add(d);
+    temp.add(tf);
   }
   // counts exact in any order; the first cells the lowest indices; the mass in column order
   std::array<std::uint64_t, 2> count{dens.count, temp.count}, first{dens.first, temp.first};
@@ -149,9 +169,15 @@ void SHAKEN_MUSCL::apply_floors() {
 /// finds the same first one (field order, then index order), records it and throws.
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::check_finite() {
-  bool bad_here = false;
-  for (int f = 0; f < nf && !bad_here; ++f)
-    for_my_cells([&](std::size_t i) { bad_here = bad_here || !std::isfinite(st_.fields[f][i]); });
+  std::vector<char> bad_in(static_cast<std::size_t>(team_.size()), 0);  // per thread
+  const auto nz = static_cast<std::size_t>(grid_.nz());
+  for_columns(mine_, [&](int t, std::size_t c) {
+    bool b = false;
+    for (int f = 0; f < nf; ++f)
+      for (std::size_t i = cols_[c].base, e = i + nz; i < e; ++i) b = b || !std::isfinite(st_.fields[f][i]);
+    if (b) bad_in[static_cast<std::size_t>(t)] = 1;
+  });
+  const bool bad_here = std::find(bad_in.begin(), bad_in.end(), 1) != bad_in.end();
   if (!comm_->any(bad_here)) return;
   gather_fields();
   const kernels::NonFinite bad = kernels::first_non_finite(st_.fields, grid_.size());

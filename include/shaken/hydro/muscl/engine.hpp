@@ -56,6 +56,7 @@
 #include "shaken/hydro/muscl/floors.hpp"
 #include "shaken/hydro/muscl/implicit_column.hpp"
 #include "shaken/hydro/muscl/line.hpp"
+#include "shaken/hydro/muscl/scratch.hpp"
 #include "shaken/hydro/params.hpp"
 #include "shaken/hydro/partition.hpp"
 #include "shaken/hydro/step.hpp"
@@ -238,11 +239,9 @@ class MusclEngine {
   WallStress imex_implicit_solve(int i, double dt)
     requires imex;
   std::array<std::array<Array, nf>, imex ? stages : 0> erate_, irate_;  // E_j, I_j
-  ImplicitColumns<D, Model, Width, std::conditional_t<D == 1, double, typename Width::batch>> implicit_;
+  // the column solver of each thread
+  std::vector<ImplicitColumns<D, Model, Width, std::conditional_t<D == 1, double, typename Width::batch>>> implicit_;
 
- public:
-
- private:
   // flatten: the model's closures inlined (an out-of-line call cost the per-cell pass 19 %
   // more instructions; its outputs are only stored, so no rounding changes)
   template <class T>
@@ -254,12 +253,12 @@ class MusclEngine {
     halo_begin(U, Exchange::max_depth);
     const std::size_t nz = static_cast<std::size_t>(grid_.nz());
     const auto pass = [&](const std::vector<std::size_t>& columns) {
-      for (std::size_t c : columns) {
+      for_columns(columns, [&](int, std::size_t c) {
         const std::size_t b = cols_[c].base;
         simd::for_batches<Width>(b, b + nz, [&](std::size_t i, auto x) {
           cell_primitives<decltype(x)>(U, i);
         });
-      }
+      });
     };
     pass(mine_);
     comm_->halo_end();
@@ -275,15 +274,15 @@ class MusclEngine {
   template <int A, DivergenceInto Into = Accumulate>
   void sweep() {
     if constexpr (A == vz) {
-      for (std::size_t c : mine_) line<Into>(cols_[c].base);
+      for_columns(mine_, [&](int t, std::size_t c) { line<Into>(scratch_[static_cast<std::size_t>(t)], cols_[c].base); });
     } else {
       column_faces<A, Into>();
     }
   }
-  void fill_line_buffers(std::size_t start);
+  void fill_line_buffers(LineScratch<D>& w, std::size_t start);
   /// The vertical line of the column at `start`: its faces, the walls, the divergence.
   template <DivergenceInto Into>
-  void line(std::size_t start);
+  void line(LineScratch<D>& w, std::size_t start);
   template <int A, DivergenceInto Into>
   void column_faces();
   /// The face fluxes of faces(s) j = j0 ... j1 - 1 into lb.flux at j: batches, then a
@@ -325,12 +324,25 @@ class MusclEngine {
   void halo_begin(std::array<Array, nf>& U, int depth);
   /// The mean over all columns of walls_ (plate, ceiling), added in column order.
   WallStress mean_walls();
-  /// body(i) for every cell of this process's columns, in index order.
+  /// body(t, c) for every column c of `list`, the columns shared among the team (static
+  /// shares; t the thread; one column: the caller alone). No column's result depends on
+  /// which thread computes it; body must not throw (core/team.hpp).
+  template <class F>
+  void for_columns(const std::vector<std::size_t>& list, F&& body) const {
+    const auto n = static_cast<std::ptrdiff_t>(list.size());
+    team_.run(n > 1, [&](Team::Member& m) {
+      const Share s = m.share(n);
+      for (std::ptrdiff_t j = s.begin; j < s.end; ++j) body(m.index(), list[static_cast<std::size_t>(j)]);
+    });
+  }
+  /// body(i) for every cell of this process's columns (each column in index order, the
+  /// columns shared among the team: body may write cell i only).
   template <class F>
   void for_my_cells(F&& body) const {
     const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-    for (std::size_t c : mine_)
+    for_columns(mine_, [&](int, std::size_t c) {
       for (std::size_t i = cols_[c].base, e = i + nz; i < e; ++i) body(i);
+    });
   }
 
   P prm_{};
@@ -340,13 +352,8 @@ class MusclEngine {
   Diagnostics diag_;
   std::array<Array, nf> u0_, rhs_;
   CellFields<D> cf_;
-  std::array<std::vector<double>, LB::nbuf> buf_;
-  std::array<std::array<std::vector<double>, D>, D> gbuf_;
-  std::array<std::vector<double>, nf> flux_;  // face fluxes of the current line
-  LB lb_{};                                   // views of buf_, gbuf_, flux_
-  // the column faces' fluxes: the first face of a line (reused for its last when the line
-  // is whole here) and two alternating ones, nz values per field each
-  std::array<std::array<std::vector<double>, nf>, 3> planes_;
+  mutable Team team_{1};                   // threads over columns (Params::threads)
+  std::vector<LineScratch<D>> scratch_;    // one per thread
   using Faces = void (MusclEngine::*)(const LB&, const std::size_t (&)[4], int, int, double);
   std::array<Faces, D> faces_{};  // FromParams: the chosen instantiation per axis
   // the processes of a decomposed run (Alone: this one); this process's columns (mine_),

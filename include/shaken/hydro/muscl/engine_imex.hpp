@@ -53,9 +53,9 @@ void MusclEngine<D, Model, Stepper, Width, Policies>::imex_stage_value(int i, do
   requires imex
 {
   auto& U = st_.fields;
-  std::array<double, stages> e{}, m{};
   for (int f = 0; f < nf; ++f)
     for_my_cells([&](std::size_t c) {
+      std::array<double, stages> e{}, m{};
       for (int j = 0; j < i; ++j) {
         e[static_cast<std::size_t>(j)] = erate_[static_cast<std::size_t>(j)][f][c];
         m[static_cast<std::size_t>(j)] = irate_[static_cast<std::size_t>(j)][f][c];
@@ -72,30 +72,37 @@ WallStress MusclEngine<D, Model, Stepper, Width, Policies>::imex_implicit_solve(
   auto& I = irate_[static_cast<std::size_t>(i)];
   const double h = dt * Stepper::implicit_a[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)];
   const auto& mc = prm_.muscl;
-  using Solve = decltype(implicit_);
+  using Solve = typename decltype(implicit_)::value_type;
   constexpr std::size_t L = Solve::lanes;
   const typename Solve::Constants k{grid_.dz(), cv_, mc.density_floor, mc.temperature_floor, &prm_.model};
   for (int f = 0; f < nf; ++f) for_my_cells([&](std::size_t c) { I[f][c] = U[f][c]; });  // the value
   const auto nz = static_cast<std::size_t>(grid_.nz());
   // the columns in groups of L, in the order of mine_ (a group's last lanes repeat its last
-  // column when mine_ runs out: no lane's result depends on another's)
-  for (std::size_t g = 0; g < mine_.size(); g += L) {
-    const std::size_t count = std::min(L, mine_.size() - g);
-    std::array<typename Solve::In, L> r;
-    std::array<typename Solve::Out, L> p;
-    for (std::size_t l = 0; l < L; ++l) {
-      const std::size_t base = cols_[mine_[g + std::min(l, count - 1)]].base;
-      for (int f = 0; f < nf; ++f) {
-        r[l][static_cast<std::size_t>(f)] = I[f].data() + base;
-        p[l][static_cast<std::size_t>(f)] = U[f].data() + base;
+  // column when mine_ runs out: no lane's result depends on another's), the groups shared
+  // among the team
+  const auto groups = static_cast<std::ptrdiff_t>((mine_.size() + L - 1) / L);
+  team_.run(groups > 1, [&](Team::Member& mem) {
+    Solve& solve = implicit_[static_cast<std::size_t>(mem.index())];
+    const Share share = mem.share(groups);
+    for (std::ptrdiff_t q = share.begin; q < share.end; ++q) {
+      const std::size_t g = static_cast<std::size_t>(q) * L;
+      const std::size_t count = std::min(L, mine_.size() - g);
+      std::array<typename Solve::In, L> r;
+      std::array<typename Solve::Out, L> p;
+      for (std::size_t l = 0; l < L; ++l) {
+        const std::size_t base = cols_[mine_[g + std::min(l, count - 1)]].base;
+        for (int f = 0; f < nf; ++f) {
+          r[l][static_cast<std::size_t>(f)] = I[f].data() + base;
+          p[l][static_cast<std::size_t>(f)] = U[f].data() + base;
+        }
+      }
+      const std::array<WallStress, L> wc = solve.solve(r, p, count, nz, h, k);
+      for (std::size_t l = 0; l < count; ++l) {
+        walls_[2 * mine_[g + l]] = wc[l].plate;
+        walls_[2 * mine_[g + l] + 1] = wc[l].ceiling;
       }
     }
-    const std::array<WallStress, L> wc = implicit_.solve(r, p, count, nz, h, k);
-    for (std::size_t l = 0; l < count; ++l) {
-      walls_[2 * mine_[g + l]] = wc[l].plate;
-      walls_[2 * mine_[g + l] + 1] = wc[l].ceiling;
-    }
-  }
+  });
   for (int f = 0; f < nf; ++f) for_my_cells([&](std::size_t c) { I[f][c] = (U[f][c] - I[f][c]) / h; });
   return mean_walls();
 }

@@ -20,26 +20,20 @@ void SHAKEN_MUSCL::init(const P& prm, const Grid<D>& g) {
   for (auto& f : st_.fields) f.assign(N, 0.0);
   for (auto& f : u0_) f.assign(N, 0.0);
   for (auto& f : rhs_) f.assign(N, 0.0);
+  team_ = Team(prm.threads);
+  const auto nt = static_cast<std::size_t>(team_.size());
+  const auto nz = static_cast<std::size_t>(g.nz());
   if constexpr (imex) {
     for (auto* rates : {&erate_, &irate_})
       for (auto& stage : *rates)
         for (auto& f : stage) f.assign(N, 0.0);
-    implicit_.resize(static_cast<std::size_t>(g.nz()));
+    implicit_.resize(nt);
+    for (auto& s : implicit_) s.resize(nz);
   }
   cf_.assign(N);
   cv_ = Model::cv(prm.model);
-  const auto nz = static_cast<std::size_t>(g.nz());
-  for (auto& b : buf_) b.assign(nz + 4, 0.0);
-  for (auto& f : flux_) f.assign(nz + 1, 0.0);
-  for (auto& p : planes_)
-    for (auto& f : p) f.assign(nz, 0.0);
-  if constexpr (D > 1)
-    for (auto& r : gbuf_)
-      for (auto& c : r) c.assign(nz + 4, 0.0);
-  for (int s = 0; s < LB::nbuf; ++s) lb_.buf[s] = buf_[s].data();
-  for (int b = 0; b < D; ++b)
-    for (int c = 0; c < D; ++c) lb_.grad[b][c] = D > 1 ? gbuf_[b][c].data() : nullptr;
-  for (int f = 0; f < nf; ++f) lb_.flux[f] = flux_[f].data();
+  scratch_.resize(nt);
+  for (auto& w : scratch_) w.assign(nz);
   walls_.assign(2 * cols_.size(), 0.0);
   floor_cols_.assign(2 * cols_.size(), 0.0);
   choose_policies();
@@ -115,14 +109,15 @@ double SHAKEN_MUSCL::step_explicit(double t_stop, const Gravity& gravity)
     acc.plate += stage.w * wall_now_.plate;
     acc.ceiling += stage.w * wall_now_.ceiling;
     const std::size_t nz = static_cast<std::size_t>(grid_.nz());
-    for (int f = 0; f < nf; ++f)
-      for (std::size_t c : mine_) {
-        const std::size_t o = cols_[c].base;
+    for_columns(mine_, [&](int, std::size_t c) {
+      const std::size_t o = cols_[c].base;
+      for (int f = 0; f < nf; ++f) {
         double* x = U[f].data() + o;
         const double* x0 = u0_[f].data() + o;
         const double* r = rhs_[f].data() + o;
         for (std::size_t i = 0; i < nz; ++i) x[i] = a * x0[i] + b * (x[i] + dt * r[i]);
       }
+    });
     apply_floors();
   }
   return end_step(start, t_stop, acc);
@@ -164,13 +159,14 @@ void SHAKEN_MUSCL::cell_primitives(const std::array<Array, nf>& U, std::size_t i
 SHAKEN_MUSCL_TEMPLATE
 double SHAKEN_MUSCL::stable_dt() {
   const auto& mc = prm_.muscl;
-  // the three rates' maxima over this process's cells, on batches of cells (maxima are
-  // exact in any order; a NaN rate is passed over, as the check after the step finds it)
-  using B = typename Width::batch;
-  B adv_b(0.0), diff_b(0.0), cool_b(0.0);
-  double adv = 0.0, diff = 0.0, cool = 0.0;
+  // the three rates' maxima over this process's cells, on batches of cells, per thread
+  // (maxima are exact in any order; a NaN rate is passed over, as the check after the
+  // step finds it)
+  std::vector<std::array<double, 3>> part(static_cast<std::size_t>(team_.size()), {0.0, 0.0, 0.0});
   const auto nz = static_cast<std::size_t>(grid_.nz());
-  for (std::size_t col : mine_) {
+  for_columns(mine_, [&](int t, std::size_t col) {
+    B adv_b(0.0), diff_b(0.0), cool_b(0.0);
+    auto& r = part[static_cast<std::size_t>(t)];
     const std::size_t b0 = cols_[col].base;
     simd::for_batches<Width>(b0, b0 + nz, [&](std::size_t i, auto x) {
       using T = decltype(x);
@@ -190,15 +186,21 @@ double SHAKEN_MUSCL::stable_dt() {
         diff_b = simd::vmax(dr, diff_b);
         cool_b = simd::vmax(cr, cool_b);
       } else {
-        adv = simd::vmax(s, adv);
-        diff = simd::vmax(dr, diff);
-        cool = simd::vmax(cr, cool);
+        r[0] = simd::vmax(s, r[0]);
+        r[1] = simd::vmax(dr, r[1]);
+        r[2] = simd::vmax(cr, r[2]);
       }
     });
+    r[0] = std::max(r[0], simd::Io<B>::reduce_max(adv_b));
+    r[1] = std::max(r[1], simd::Io<B>::reduce_max(diff_b));
+    r[2] = std::max(r[2], simd::Io<B>::reduce_max(cool_b));
+  });
+  double adv = 0.0, diff = 0.0, cool = 0.0;
+  for (const auto& r : part) {
+    adv = std::max(adv, r[0]);
+    diff = std::max(diff, r[1]);
+    cool = std::max(cool, r[2]);
   }
-  adv = std::max(adv, simd::Io<B>::reduce_max(adv_b));
-  diff = std::max(diff, simd::Io<B>::reduce_max(diff_b));
-  cool = std::max(cool, simd::Io<B>::reduce_max(cool_b));
   std::array<double, 3> rates{adv, diff, cool};  // exact in any order
   comm_->max(rates);
   std::tie(adv, diff, cool) = std::tuple{rates[0], rates[1], rates[2]};
@@ -222,7 +224,7 @@ SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::cell_gradients() {
   if constexpr (D > 1) {
     const int nz = grid_.nz();
-    for (std::size_t j : near1_) {
+    for_columns(near1_, [&](int, std::size_t j) {
       const Column<D>& c = cols_[j];
       for (int b = 0; b < D; ++b) {
         const double* u = cf_.u[b].data();
@@ -242,7 +244,7 @@ void SHAKEN_MUSCL::cell_gradients() {
           for (int k = 0; k < nz; ++k) gh[k] = (up[k] - um[k]) * ch;
         }
       }
-    }
+    });
   }
 }
 
@@ -266,7 +268,7 @@ void SHAKEN_MUSCL::evaluate_rhs(double geff) {
 /// The line buffers of the column at `start` (index k + 2 for cell k): mirror ghosts at
 /// the walls (u_z and, for the tangential gradients ∂_c u_z, the gradient change sign).
 SHAKEN_MUSCL_TEMPLATE
-void SHAKEN_MUSCL::fill_line_buffers(std::size_t start) {
+void SHAKEN_MUSCL::fill_line_buffers(LineScratch<D>& w, std::size_t start) {
   const int m = grid_.nz();
   const Array* srcs[LB::nbuf];
   srcs[LB::kN] = &cf_.n;
@@ -276,34 +278,35 @@ void SHAKEN_MUSCL::fill_line_buffers(std::size_t start) {
   srcs[LB::kLam] = &cf_.lam;
   srcs[LB::kKap] = &cf_.kap;
   for (int s = 0; s < LB::nbuf; ++s)
-    fill_line(srcs[s]->data() + start, 1, m, buf_[s].data() + 2, true, s == LB::kU + vz ? -1.0 : 1.0);
+    fill_line(srcs[s]->data() + start, 1, m, w.buf[static_cast<std::size_t>(s)].data() + 2, true, s == LB::kU + vz ? -1.0 : 1.0);
   if constexpr (D > 1)
     for (int b = 0; b < D; ++b)
       for (int c = 0; c < D - 1; ++c)
-        fill_line(cf_.grad[b][c].data() + start, 1, m, gbuf_[b][c].data() + 2, true,
+        fill_line(cf_.grad[b][c].data() + start, 1, m, w.gbuf[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)].data() + 2, true,
                   b == vz ? -1.0 : 1.0);
 }
 
 SHAKEN_MUSCL_TEMPLATE
 template <DivergenceInto Into>
-void SHAKEN_MUSCL::line(std::size_t start) {
+void SHAKEN_MUSCL::line(LineScratch<D>& w, std::size_t start) {
   const int m = grid_.nz();
   const double h = grid_.spacing[vz];
-  fill_line_buffers(start);
+  fill_line_buffers(w, start);
+  auto& flux = w.flux;
   // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf (buffer
   // index jf + 1 on its left)
   static constexpr std::size_t unused[4] = {};
-  call_faces<vz>(lb_, unused, 0, m + 1, h);
+  call_faces<vz>(w.line_view(), unused, 0, m + 1, h);
   const std::size_t col = start / static_cast<std::size_t>(m);
   for (int side = 0; side < 2; ++side) {
     const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);
-    const double pi_zz = flux_[Fi::u0 + vz][jf];
-    for (int f = 0; f < nf; ++f) flux_[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
-    flux_[Fi::u0 + vz][jf] = pi_zz;
+    const double pi_zz = flux[Fi::u0 + vz][jf];
+    for (int f = 0; f < nf; ++f) flux[f][jf] = 0.0;  // impenetrable, free slip, adiabatic
+    flux[Fi::u0 + vz][jf] = pi_zz;
     walls_[2 * col + static_cast<std::size_t>(side)] = pi_zz;
   }
   const double inv_h = 1.0 / h;
-  for (int f = 0; f < nf; ++f) add_divergence<Into>(rhs_[f].data() + start, m, flux_[f].data(), inv_h);
+  for (int f = 0; f < nf; ++f) add_divergence<Into>(rhs_[f].data() + start, m, flux[f].data(), inv_h);
 }
 
 /// The optional low-density smoothing of u and T (MusclControls::smoothing): [RC]'s blend
@@ -315,18 +318,19 @@ void SHAKEN_MUSCL::smooth_low_density() {
   const int nz = grid_.nz();
   constexpr double third = 1.0 / 3.0;
   Array out(N);
-  std::vector<double> h(static_cast<std::size_t>(nz)), bar(static_cast<std::size_t>(nz));
   for (int f = 0; f <= D; ++f) {  // u_0..u_{D-1}, then T
     Array& x = f < D ? cf_.u[f] : cf_.T;
-    for (std::size_t c : mine_) {  // (reads the columns around: their primitives are current)
+    // (reads the columns around: their primitives are current)
+    for_columns(mine_, [&](int t, std::size_t c) {
+      auto& w = scratch_[static_cast<std::size_t>(t)];
       const std::size_t b = cols_[c].base;
-      filter_column(cols_, c, nz, x.data(), third, third, third, h.data(), bar.data());
+      filter_column(cols_, c, nz, x.data(), third, third, third, w.h.data(), w.bar.data());
       for (int k = 0; k < nz; ++k) {
         const std::size_t i = b + static_cast<std::size_t>(k);
         const double s = kernels::smoothing_weight(cf_.n[i], prm_.muscl.smoothing_rate);
-        out[i] = kernels::smoothing_blend(x[i], s, bar[k]);
+        out[i] = kernels::smoothing_blend(x[i], s, w.bar[static_cast<std::size_t>(k)]);
       }
-    }
+    });
     std::swap(x, out);
   }
   for_my_cells([&](std::size_t i) {
