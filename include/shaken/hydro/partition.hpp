@@ -7,10 +7,11 @@
 // range per horizontal axis, the vertical whole), and before each stage that reads other
 // columns it asks the Exchange for the ghost columns around its block, one or two deep
 // (max_depth: the widest horizontal stencil, the fourth-difference dissipation of n, reads
-// two columns on either side), corners included. Sums over columns are formed from per-column values shared
-// with every process and added in global column order, so that the result is the same bit
-// for bit for every process grid and thread count; maxima and integer counts are reduced
-// in any order (they are exact). Storage is therefore that of the whole grid in every
+// two columns on either side), corners included. Sums over columns are formed from
+// per-column values added exactly (sum_over_columns: an integer accumulator, reduced over
+// the processes in any order), so that the result is the same bit for bit for every process
+// grid and thread count; maxima and integer counts are reduced in any order (they are
+// exact too). Storage is therefore that of the whole grid in every
 // process: the decomposition divides the work, not the memory.
 //
 // Exchange is the interface the engines call; Alone (one process) implements it with no
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "shaken/core/error.hpp"
+#include "shaken/core/exact_sum.hpp"
 #include "shaken/core/team.hpp"
 
 namespace shaken::hydro {
@@ -110,6 +112,30 @@ class Exchange {
   /// True on every process if `b` is true on any (for decisions all must take together).
   virtual bool any(bool b) = 0;
 };
+
+/// Σ over the columns of every process of K per-column values (v[K c + k]; this process
+/// fills its own columns, `mine`): exact and correctly rounded (core/exact_sum.hpp), so the
+/// same bits for every process grid, thread count and order, and one reduction of
+/// K × ExactSum::words integers whatever the number of columns.
+template <std::size_t K>
+std::array<double, K> sum_over_columns(Exchange& x, const std::vector<std::size_t>& mine, const double* v) {
+  std::array<double, K> out;
+  if (x.counts() == std::array<int, 2>{1, 1}) {  // a column: its value is the sum (+0 for -0)
+    for (std::size_t k = 0; k < K; ++k) out[k] = v[k] + 0.0;
+    return out;
+  }
+  std::array<ExactSum, K> acc;
+  for (std::size_t c : mine)
+    for (std::size_t k = 0; k < K; ++k) acc[k].add(v[K * c + k]);
+  std::array<std::uint64_t, K * ExactSum::words> w;
+  for (std::size_t k = 0; k < K; ++k) std::ranges::copy(acc[k].words_view(), w.begin() + static_cast<std::ptrdiff_t>(k * ExactSum::words));
+  x.sum(w);
+  for (std::size_t k = 0; k < K; ++k) {
+    std::ranges::copy(std::span(w).subspan(k * ExactSum::words, ExactSum::words), acc[k].words_view().begin());
+    out[k] = acc[k].value();
+  }
+  return out;
+}
 
 /// Throws InvalidParameter unless x divides a grid of g's dimensions (what every engine's
 /// decompose checks first).

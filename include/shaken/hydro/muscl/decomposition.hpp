@@ -47,16 +47,9 @@ void SHAKEN_MUSCL::halo_begin(std::array<Array, nf>& U, int depth) {
 
 SHAKEN_MUSCL_TEMPLATE
 WallStress SHAKEN_MUSCL::mean_walls() {
-  double* w = walls_.data();
-  comm_->share_columns(std::span<double* const>(&w, 1), 2);
-  WallStress m;
-  for (std::size_t c = 0; c < cols_.size(); ++c) {
-    m.plate += walls_[2 * c];
-    m.ceiling += walls_[2 * c + 1];
-  }
-  m.plate /= static_cast<double>(cols_.size());
-  m.ceiling /= static_cast<double>(cols_.size());
-  return m;
+  const auto s = sum_over_columns<2>(*comm_, mine_, walls_.data());
+  const double nc = static_cast<double>(cols_.size());
+  return {s[0] / nc, s[1] / nc};
 }
 
 /// The faces along horizontal axis A of this process's columns: on each line of its block
@@ -152,12 +145,9 @@ void SHAKEN_MUSCL::apply_floors() {
   if (count[0] > 0) {
     kernels::note_first(diag_.density_floor, st_.time, static_cast<std::size_t>(first[0]));
     diag_.density_floor.count += count[0];
-    double* fm = floor_cols_.data();
-    comm_->share_columns(std::span<double* const>(&fm, 1), 2);
-    for (std::size_t c = 0; c < cols_.size(); ++c) {
-      floor_mass_.added += floor_cols_[2 * c];
-      floor_mass_.returned += floor_cols_[2 * c + 1];
-    }
+    const auto fm = sum_over_columns<2>(*comm_, mine_, floor_cols_.data());
+    floor_mass_.added += fm[0];
+    floor_mass_.returned += fm[1];
   }
   if (count[1] > 0) {
     kernels::note_first(diag_.negative_T, st_.time, static_cast<std::size_t>(first[1]));

@@ -56,14 +56,8 @@ std::pair<std::uint64_t, std::size_t> SHAKEN_REF::over_processes(std::pair<std::
 
 SHAKEN_REF_TEMPLATE
 std::pair<double, double> SHAKEN_REF::sum_walls() const {
-  double* w = walls_.data();
-  comm_->share_columns(std::span<double* const>(&w, 1), 2);
-  double pl = 0.0, ce = 0.0;
-  for (std::size_t c = 0; c < cols_.size(); ++c) {
-    pl += walls_[2 * c];
-    ce += walls_[2 * c + 1];
-  }
-  return {pl, ce};
+  const auto s = sum_over_columns<2>(*comm_, mine_, walls_.data());
+  return {s[0], s[1]};
 }
 
 SHAKEN_REF_TEMPLATE

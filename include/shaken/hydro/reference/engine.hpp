@@ -158,10 +158,8 @@ class ReferenceEngine {
   double smoothing_to_walls() const {
     double w = 0.0;
     if (prm_.reference.smoothing && prm_.reference.momentum_conserving_smoothing) {
-      double* tw = to_walls_.data();
-      comm_->share_columns(std::span<double* const>(&tw, 1), 1);
-      for (double x : to_walls_) w += x;
-      w *= grid_.dz() / static_cast<double>(cols_.size());
+      w = sum_over_columns<1>(*comm_, mine_, to_walls_.data())[0] * grid_.dz() /
+          static_cast<double>(cols_.size());
     }
     return w;
   }
@@ -268,7 +266,7 @@ class ReferenceEngine {
   std::span<Array* const> pass_a_arrays();
   /// A count and a lowest cell index summed and minimised over the processes.
   std::pair<std::uint64_t, std::size_t> over_processes(std::pair<std::uint64_t, std::size_t> x) const;
-  /// Σ over all columns, in column order, of walls_ (plate, ceiling) after sharing it.
+  /// Σ over every process's columns of walls_ (plate, ceiling), exact (sum_over_columns).
   std::pair<double, double> sum_walls() const;
 
   /// The §4.4 smoothing weight s = exp(-rate n) over an array (batches on the SIMD path,
@@ -285,13 +283,10 @@ class ReferenceEngine {
   std::pair<std::uint64_t, std::size_t> clamp_below(double* x, double bound, double value) const;
   bool clip_temperature(bool counted);
   double column_integral(const double* x) const;
-  /// dz × the mean of per-column sums, added in column order (the sums of this process's
-  /// columns given, those of the others' shared first).
-  double mean_of_columns(double* sums) const {
-    comm_->share_columns(std::span<double* const>(&sums, 1), 1);
-    double total = 0.0;
-    for (std::size_t c = 0; c < cols_.size(); ++c) total += sums[c];
-    return total * grid_.dz() / static_cast<double>(cols_.size());
+  /// dz × the mean of per-column sums (those of this process's columns given), summed
+  /// exactly over every process's columns.
+  double mean_of_columns(const double* sums) const {
+    return sum_over_columns<1>(*comm_, mine_, sums)[0] * grid_.dz() / static_cast<double>(cols_.size());
   }
 
   void renormalise_mass(bool initial);
