@@ -279,7 +279,7 @@ class MusclEngine {
       column_faces<A, Into>();
     }
   }
-  void fill_line_buffers(LineScratch<D>& w, std::size_t start);
+  void fill_wall_buffers(LineScratch<D>& w, std::size_t start);
   /// The vertical line of the column at `start`: its faces, the walls, the divergence.
   template <DivergenceInto Into>
   void line(LineScratch<D>& w, std::size_t start);

@@ -265,11 +265,24 @@ void SHAKEN_MUSCL::evaluate_rhs(double geff) {
   wall_now_ = mean_walls();
 }
 
-/// The line buffers of the column at `start` (index k + 2 for cell k): mirror ghosts at
-/// the walls (u_z and, for the tangential gradients ∂_c u_z, the gradient change sign).
+/// The two ends of the column at `start` with their ghosts, into the line buffers: cells
+/// -2 … 2 at 0 … 4 and cells m-3 … m+1 at 5 … 9 (m ≥ 5 cells: validate.hpp), mirrored at the walls (u_z
+/// and, for the tangential gradients ∂_c u_z, the gradient change sign).
 SHAKEN_MUSCL_TEMPLATE
-void SHAKEN_MUSCL::fill_line_buffers(LineScratch<D>& w, std::size_t start) {
+void SHAKEN_MUSCL::fill_wall_buffers(LineScratch<D>& w, std::size_t start) {
   const int m = grid_.nz();
+  const auto ends = [m](const double* x, double* o, double sg) {
+    o[2] = x[0];
+    o[3] = x[1];
+    o[4] = x[2];
+    o[1] = sg * x[0];
+    o[0] = sg * x[1];
+    o[5] = x[m - 3];
+    o[6] = x[m - 2];
+    o[7] = x[m - 1];
+    o[8] = sg * x[m - 1];
+    o[9] = sg * x[m - 2];
+  };
   const Array* srcs[LB::nbuf];
   srcs[LB::kN] = &cf_.n;
   for (int b = 0; b < D; ++b) srcs[LB::kU + b] = &cf_.u[b];
@@ -278,12 +291,12 @@ void SHAKEN_MUSCL::fill_line_buffers(LineScratch<D>& w, std::size_t start) {
   srcs[LB::kLam] = &cf_.lam;
   srcs[LB::kKap] = &cf_.kap;
   for (int s = 0; s < LB::nbuf; ++s)
-    fill_line(srcs[s]->data() + start, 1, m, w.buf[static_cast<std::size_t>(s)].data() + 2, true, s == LB::kU + vz ? -1.0 : 1.0);
+    ends(srcs[s]->data() + start, w.buf[static_cast<std::size_t>(s)].data(), s == LB::kU + vz ? -1.0 : 1.0);
   if constexpr (D > 1)
     for (int b = 0; b < D; ++b)
       for (int c = 0; c < D - 1; ++c)
-        fill_line(cf_.grad[b][c].data() + start, 1, m, w.gbuf[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)].data() + 2, true,
-                  b == vz ? -1.0 : 1.0);
+        ends(cf_.grad[b][c].data() + start, w.gbuf[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)].data(),
+             b == vz ? -1.0 : 1.0);
 }
 
 SHAKEN_MUSCL_TEMPLATE
@@ -291,12 +304,32 @@ template <DivergenceInto Into>
 void SHAKEN_MUSCL::line(LineScratch<D>& w, std::size_t start) {
   const int m = grid_.nz();
   const double h = grid_.spacing[vz];
-  fill_line_buffers(w, start);
   auto& flux = w.flux;
-  // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf (buffer
-  // index jf + 1 on its left)
+  // face fluxes: flux index jf = 0 ... m is the face between cells jf - 1 and jf. The faces
+  // 2 … m-2 read cells inside the column, from the arrays themselves (face jf as line face
+  // jf - 2 of a view that starts at the column's first cell); the two at each wall read
+  // ghosts, from the ends copied with them (fill_wall_buffers).
   static constexpr std::size_t unused[4] = {};
-  call_faces<vz>(w.line_view(), unused, 0, m + 1, h);
+  LB in = w.line_view();  // the column's cells themselves
+  in.buf[LB::kN] = cf_.n.data() + start;
+  for (int b = 0; b < D; ++b) in.buf[LB::kU + b] = cf_.u[b].data() + start;
+  in.buf[LB::kT] = cf_.T.data() + start;
+  in.buf[LB::kMu] = cf_.mu.data() + start;
+  in.buf[LB::kLam] = cf_.lam.data() + start;
+  in.buf[LB::kKap] = cf_.kap.data() + start;
+  for (int b = 0; b < D; ++b)
+    for (int c = 0; c < D - 1; ++c) in.grad[b][c] = cf_.grad[b][c].data() + start;
+  for (int f = 0; f < nf; ++f) in.flux[f] = flux[static_cast<std::size_t>(f)].data() + 2;
+  call_faces<vz>(in, unused, 0, m - 3, h);
+  fill_wall_buffers(w, start);
+  LB bottom = w.line_view();  // cells -2 … 2: faces 0 and 1
+  call_faces<vz>(bottom, unused, 0, 2, h);
+  LB top = w.line_view();  // cells m-3 … m+1: faces m-1 and m
+  for (int s = 0; s < LB::nbuf; ++s) top.buf[s] += 5;
+  for (int b = 0; b < D; ++b)
+    for (int c = 0; c < D - 1; ++c) top.grad[b][c] += 5;
+  for (int f = 0; f < nf; ++f) top.flux[f] += m - 1;
+  call_faces<vz>(top, unused, 0, 2, h);
   const std::size_t col = start / static_cast<std::size_t>(m);
   for (int side = 0; side < 2; ++side) {
     const std::size_t jf = side == 0 ? 0 : static_cast<std::size_t>(m);

@@ -1,6 +1,6 @@
 #pragma once
-// One thread's working buffers in scheme M's engine (muscl/engine.hpp): the copy of a
-// vertical line with its ghost cells and the line's face fluxes, the face fluxes of the
+// One thread's working buffers in scheme M's engine (muscl/engine.hpp): the two ends of a
+// vertical line with their ghost cells and the line's face fluxes, the face fluxes of the
 // horizontal column faces, and a column of scratch for the optional smoothing. Each thread
 // of the engine's team owns one, so that the sweeps can share the columns among threads.
 
@@ -16,8 +16,9 @@ template <int D>
 struct LineScratch {
   using LB = LineBuffers<D>;
   static constexpr int nf = D + 2;
-  std::array<std::vector<double>, LB::nbuf> buf;      ///< a vertical line, two ghosts per side
-  std::array<std::array<std::vector<double>, D>, D> gbuf;  ///< its tangential gradients (D > 1)
+  /// a vertical line's ends: cells -2 … 2 and m-3 … m+1 (ghosts mirrored), 10 values
+  std::array<std::vector<double>, LB::nbuf> buf;
+  std::array<std::array<std::vector<double>, D>, D> gbuf;  ///< their tangential gradients (D > 1)
   std::array<std::vector<double>, nf> flux;           ///< that line's face fluxes
   /// the column faces' fluxes: the first face of a line segment (reused for its last when
   /// the segment is a whole periodic line) and two alternating ones, nz values per field each
@@ -25,13 +26,13 @@ struct LineScratch {
   std::vector<double> h, bar;  ///< the smoothing's column scratch
 
   void assign(std::size_t nz) {
-    for (auto& b : buf) b.assign(nz + 4, 0.0);
+    for (auto& b : buf) b.assign(10, 0.0);
     for (auto& f : flux) f.assign(nz + 1, 0.0);
     for (auto& p : planes)
       for (auto& f : p) f.assign(nz, 0.0);
     if constexpr (D > 1)
       for (auto& r : gbuf)
-        for (auto& c : r) c.assign(nz + 4, 0.0);
+        for (auto& c : r) c.assign(10, 0.0);
     h.assign(nz, 0.0);
     bar.assign(nz, 0.0);
   }
