@@ -49,6 +49,31 @@ TEST_CASE("exact sum: integers times a power of two, against their 128-bit integ
   }
 }
 
+TEST_CASE("exact sum: terms over 60 binades and both signs, against their 128-bit integer sum") {
+  // Terms k_i 2^(s_i + S), |k_i| < 2^53, s_i in [0, 60]: Σ k_i 2^s_i is an integer below
+  // 2^121 in magnitude, exact in 128 bits, and (double)(it) 2^S is the correctly rounded sum
+  // (one rounding; the scaling by 2^S is exact, and a total below 2^53 2^-1074 is exact).
+  // Carries cross many of the accumulator's digits.
+  __extension__ typedef __int128 i128;
+  std::mt19937_64 rng(9);
+  for (const int S : {-1074, -600, -64, 0, 300, 900}) {
+    for (int rep = 0; rep < 100; ++rep) {
+      const int n = 1 + static_cast<int>(rng() % 150);
+      std::vector<double> x;
+      i128 exact = 0;
+      for (int i = 0; i < n; ++i) {
+        const std::int64_t k = static_cast<std::int64_t>(rng() >> 11) - (std::int64_t{1} << 52);  // |k| < 2^53
+        const int s = static_cast<int>(rng() % 61);
+        exact += static_cast<i128>(k) << s;
+        x.push_back(std::ldexp(static_cast<double>(k), s + S));
+      }
+      CAPTURE(S);
+      CAPTURE(n);
+      CHECK(same_bits(sum_of(x), std::ldexp(static_cast<double>(exact), S)));
+    }
+  }
+}
+
 TEST_CASE("exact sum: cancellation, ties to even, subnormals, signs") {
   CHECK(sum_of({1e308, 1.0, -1e308}) == 1.0);
   CHECK(sum_of({1e300, -1e300, 1e-300}) == 1e-300);
@@ -64,7 +89,6 @@ TEST_CASE("exact sum: cancellation, ties to even, subnormals, signs") {
   // the four doubles 0.1, 0.2, 0.3, -0.6 sum exactly to 2^-55 (their binary values added as
   // rationals); left to right in doubles they give 2^-53
   CHECK(sum_of({0.1, 0.2, 0.3, -0.6}) == std::ldexp(1.0, -55));
-  CHECK(0.1 + 0.2 + 0.3 - 0.6 == std::ldexp(1.0, -53));
   CHECK(sum_of({}) == 0.0);
   CHECK(sum_of({5.0, -5.0}) == 0.0);
   const double big = std::numeric_limits<double>::max();
@@ -97,12 +121,6 @@ TEST_CASE("exact sum: the same bits in any order, grouping and split over accumu
     merged.add(part[2]);
     CHECK(same_bits(merged.value(), ref));
   }
-  // the naive sum is not order-independent on these terms (what the exact sum is for)
-  double naive_a = 0.0, naive_b = 0.0;
-  for (double v : x) naive_a += v;
-  for (std::size_t i = x.size(); i-- > 0;) naive_b += x[i];
-  CHECK(std::abs(naive_a - ref) <= 1e-12 * std::abs(ref) + 1e-6);
-  MESSAGE("naive sums forward/backward differ from the exact one by " << naive_a - ref << ", " << naive_b - ref);
 }
 
 TEST_CASE("exact sum: non-finite terms") {

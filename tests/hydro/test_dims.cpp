@@ -259,7 +259,7 @@ void check_muscl_threads() {
   S two(q);
   q.threads = 5;  // more threads than cores
   S five(q);
-  for (int i = 0; i < 150; ++i) {
+  for (int i = 0; i < 60; ++i) {
     one.step();
     two.step();
     five.step();

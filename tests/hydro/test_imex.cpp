@@ -71,7 +71,7 @@ std::vector<double> dense_solve(const System& s) {
 
 TEST_CASE("tridiagonal: the two-ended elimination equals dense Gaussian elimination (diagonally dominant)") {
   std::mt19937_64 rng(7);
-  for (std::size_t n : {1u, 2u, 3u, 7u, 64u, 641u}) {
+  for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 7u, 64u, 641u}) {
     for (int rep = 0; rep < 20; ++rep) {
       auto s = random_dominant(n, rng);
       const auto ref = dense_solve(s);

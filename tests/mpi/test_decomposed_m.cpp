@@ -7,7 +7,7 @@
 // process grid that K allows; with the optional low-density smoothing (which reads the
 // columns around); with a density floor high enough to act in the dilute top; and restored
 // onto another process grid; then a fault in one rank's columns, thrown by every rank at the
-// same step. Every rank runs two threads.
+// same step. On two ranks every rank runs two threads.
 // Exits 1 naming the first difference.
 
 #include "decomposed.hpp"
@@ -22,7 +22,9 @@ hy::Params<D, hy::model::Spheres> params(bool smoothing) {
   auto p = layer<D>();
   p.muscl.smoothing = smoothing;
   p.muscl.density_floor = 2e-3;  // acts in the dilute top of this layer (checked below)
-  p.threads = 2;  // the ranks' threads share their columns (1 and 5 threads: test_dims.cpp)
+  // two threads per rank on two ranks (on four, oversubscribed, one: 1, 2 and 5 threads in
+  // one process are test_dims.cpp's)
+  p.threads = size_ <= 2 ? 2 : 1;
   return p;
 }
 

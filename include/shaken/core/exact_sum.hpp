@@ -11,10 +11,10 @@
 // every process of a run, summed as unsigned 64-bit integers: two's complement wraps
 // exactly) combine by adding their limbs. Integer addition is associative, so the total is
 // the same bit for bit in any order and grouping. value() propagates the carries once and
-// rounds X 2^-1074 to the nearest double (ties to even), the correctly rounded sum, for
-// every total of magnitude at least 2^-1010 (below that, tiny totals near the subnormal
-// range may be rounded twice). Non-finite terms are counted apart: any NaN, or +inf with
-// -inf, gives NaN; otherwise an infinity is the sum.
+// rounds X 2^-1074 to the nearest double (ties to even): the correctly rounded sum (a
+// total below 2^53 2^-1074 is exact as it stands; any larger one is rounded once, into the
+// normal range). Non-finite terms are counted apart: any NaN, or +inf with -inf, gives NaN;
+// otherwise an infinity is the sum.
 //
 // Cost: a few integer operations per term, against one addition for a naive sum; value()
 // walks the 67 limbs once.

@@ -12,10 +12,11 @@
 // rows n-1 … p+1 become a'_k x_{k-1} + x_k = d'_k (a'_k = a_k / (b_k - c_k a'_{k+1}),
 // d'_k = (d_k - c_k d'_{k+1}) / (…)); row p, with x_{p∓1} substituted, gives
 //     x_p = (d_p - a_p d'_{p-1} - c_p d'_{p+1}) / (b_p - a_p c'_{p-1} - c_p a'_{p+1}),
-// and the substitution runs outward from p. The operations are those of the one-way
-// (Thomas) algorithm, but each row waits for its predecessor's division, and the two
-// chains are independent: one loop advances both, so their latencies overlap (the one-way
-// chain made the solve 44 % of scheme M's IMEX column step).
+// and the substitution runs outward from p. It takes as many operations as the one-way
+// (Thomas) elimination (the rows below p round differently), and each row still waits for
+// its predecessor's division, but the two chains are independent: one loop advances both,
+// so their latencies overlap (the one-way chain made the solve 44 % of scheme M's IMEX
+// column step).
 //
 // Without pivoting the elimination is stable when the matrix is diagonally dominant,
 // |b_k| >= |a_k| + |c_k| with strict inequality in at least one row; the implicit diffusion

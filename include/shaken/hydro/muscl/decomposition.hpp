@@ -1,8 +1,8 @@
 #pragma once
 // Scheme M's engine (muscl/engine.hpp) over processes (hydro/partition.hpp): its own columns,
 // the exchange of the conserved fields around them, the gather of the state, the horizontal
-// column faces, and the floors, wall stresses and finite check summed over the processes in
-// global column order (docs/parallel.md, "Decomposed continuum").
+// column faces, and the floors, wall stresses and finite check reduced over the processes
+// exactly (docs/parallel.md, "Decomposed continuum").
 
 #include <algorithm>
 #include <array>
@@ -138,7 +138,7 @@ void SHAKEN_MUSCL::apply_floors() {
     dens.add(d);
     temp.add(tf);
   }
-  // counts exact in any order; the first cells the lowest indices; the mass in column order
+  // counts exact in any order; the first cells the lowest indices; the mass summed exactly
   std::array<std::uint64_t, 2> count{dens.count, temp.count}, first{dens.first, temp.first};
   comm_->sum(count);
   comm_->min(first);

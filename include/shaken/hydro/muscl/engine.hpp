@@ -29,8 +29,9 @@
 // the columns two deep around them are exchanged (the reconstruction of a face reads two
 // cells on either side, the tangential gradients one more column, corners included), and
 // the per-cell pass runs on those columns too. The wall stresses, the floors' mass and
-// their first cells are formed from per-column values in global column order, so that a
-// run gives the same bits on every process grid.
+// their first cells are formed from per-column values, summed exactly (sum_over_columns)
+// or reduced exactly (counts, lowest cells), so that a run gives the same bits on every
+// process grid and thread count.
 //
 // Density floor: see muscl/floors.hpp.
 
@@ -322,7 +323,7 @@ class MusclEngine {
   /// The ghost columns, `depth` deep, of the conserved fields: started (Exchange::halo_begin;
   /// comm_->halo_end() completes it).
   void halo_begin(std::array<Array, nf>& U, int depth);
-  /// The mean over all columns of walls_ (plate, ceiling), added in column order.
+  /// The mean over all columns of walls_ (plate, ceiling), summed exactly.
   WallStress mean_walls();
   /// body(t, c) for every column c of `list`, the columns shared among the team (static
   /// shares; t the thread; one column: the caller alone). No column's result depends on

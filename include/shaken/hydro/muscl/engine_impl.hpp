@@ -13,6 +13,8 @@ namespace shaken::hydro::muscl {
 
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::init(const P& prm, const Grid<D>& g) {
+  if (g.nz() < 3)  // the wall faces read three cells (fill_wall_buffers; Solver asks for 5)
+    throw InvalidParameter("nz", std::to_string(g.nz()), ">= 3 cells per column (scheme M)");
   prm_ = prm;
   grid_ = g;
   cols_ = make_columns(g);
@@ -266,7 +268,7 @@ void SHAKEN_MUSCL::evaluate_rhs(double geff) {
 }
 
 /// The two ends of the column at `start` with their ghosts, into the line buffers: cells
-/// -2 … 2 at 0 … 4 and cells m-3 … m+1 at 5 … 9 (m ≥ 5 cells: validate.hpp), mirrored at the walls (u_z
+/// -2 … 2 at 0 … 4 and cells m-3 … m+1 at 5 … 9 (m ≥ 3 cells: init), mirrored at the walls (u_z
 /// and, for the tangential gradients ∂_c u_z, the gradient change sign).
 SHAKEN_MUSCL_TEMPLATE
 void SHAKEN_MUSCL::fill_wall_buffers(LineScratch<D>& w, std::size_t start) {

@@ -38,7 +38,8 @@ struct FaceCells {
   std::size_t cell[4];
   std::size_t out;
 };
-/// Face jf of a line buffer (buffer index j + 2 for cell j): cells at jf ... jf + 3, flux jf.
+/// Face jf of a line view: cells at buffer indices jf ... jf + 3, flux jf (a view whose
+/// index j is cell j - 2, or, offset by the caller, the column's cells themselves).
 inline FaceCells line_face(std::size_t jf) noexcept { return {{jf, jf + 1, jf + 2, jf + 3}, jf}; }
 /// The face between columns whose bases are base[1] and base[2] (base[0], base[3]: the
 /// columns beyond them) at height k: cells base[o] + k, flux k.

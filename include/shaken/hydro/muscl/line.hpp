@@ -1,35 +1,12 @@
 #pragma once
-// Scheme M's line buffers: a grid line along one axis copied into a buffer with two ghost
-// cells per side, periodic horizontally, mirrored at the walls (physics.md §4.8), and the
-// divergence of a line's face fluxes.
+// The divergence of scheme M's face fluxes into the right-hand side: of one vertical line
+// (its faces 0 … m) and of one column's two faces along a horizontal axis, added to what
+// the sweeps before wrote or, in an evaluation's first sweep, assigned.
 
-#include <algorithm>
 #include <concepts>
 #include <cstddef>
 
 namespace shaken::hydro::muscl {
-
-/// Copies m values x[j stride] into o[0, m) and sets the ghosts o[-2], o[-1], o[m],
-/// o[m + 1]: mirrored with sign sg at the walls (`wall`), periodic otherwise.
-inline void fill_line(const double* x, std::size_t stride, int m, double* o, bool wall,
-                      double sg) noexcept {
-  if (stride == 1) {
-    std::copy(x, x + m, o);
-  } else {
-    for (int j = 0; j < m; ++j) o[j] = x[static_cast<std::size_t>(j) * stride];
-  }
-  if (wall) {
-    o[-1] = sg * o[0];
-    o[-2] = sg * o[1];
-    o[m] = sg * o[m - 1];
-    o[m + 1] = sg * o[m - 2];
-  } else {
-    o[-1] = o[m - 1];
-    o[-2] = o[m - 2];
-    o[m] = o[0];
-    o[m + 1] = o[1];
-  }
-}
 
 /// How a divergence enters the right-hand side r: added to what the sweeps before wrote
 /// (Accumulate), or as the first term of a right-hand side not yet written (Assign: the

@@ -1,7 +1,7 @@
 #pragma once
 // Scheme R's engine (reference/engine.hpp) over processes (hydro/partition.hpp): its own
 // columns, the ghost-column exchanges, the gather of the state, and the sums formed from
-// per-column values in global column order.
+// per-column values, summed exactly over the processes (sum_over_columns).
 
 #include "shaken/hydro/reference/engine.hpp"
 

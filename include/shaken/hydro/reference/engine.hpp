@@ -24,7 +24,7 @@
 // Decomposed (decompose(), hydro/partition.hpp): every loop runs over this process's
 // columns (mine_), the ghost columns are exchanged before each stage that reads other
 // columns (the smoothing and, in 3-D, its flux form's second sweep; pass A; pass B), and
-// every sum over columns is formed from shared per-column values in global column order.
+// every sum over columns is formed from per-column values summed exactly (sum_over_columns).
 
 #include <algorithm>
 #include <cmath>

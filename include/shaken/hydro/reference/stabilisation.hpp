@@ -193,7 +193,7 @@ bool SHAKEN_REF::clip_temperature(bool counted) {
 }
 
 /// Mean over columns of the trapezoid integral in z. Per-column sums in parallel, then
-/// added in column order, so the result does not depend on the thread count.
+/// summed exactly, so the result does not depend on the thread count or process grid.
 SHAKEN_REF_TEMPLATE
 double SHAKEN_REF::column_integral(const double* x) const {
   const int nz = grid_.nz();
