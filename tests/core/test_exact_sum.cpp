@@ -1,6 +1,7 @@
-// core/exact_sum.hpp: the sum against exact references (integers summed in 128 bits and
-// converted once; cancellations and ties whose correctly rounded result is known), its
-// independence of order and grouping, the combination of accumulators through their words
+// core/exact_sum.hpp: the sum against exact references (integers times powers of two,
+// summed in 128 bits and converted once; cancellations and ties whose correctly rounded
+// result is known), its independence of order and grouping, the combination of accumulators
+// through their words
 // (as a sum over processes adds them), and non-finite terms.
 #include <doctest/doctest.h>
 
@@ -24,30 +25,6 @@ double sum_of(const std::vector<double>& x) {
 }
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 }  // namespace
-
-TEST_CASE("exact sum: integers times a power of two, against their 128-bit integer sum") {
-  // Terms k_i 2^s with |k_i| < 2^60: Σ k_i is exact in 128 bits, and (double)(Σ k_i) 2^s is
-  // the correctly rounded sum (one rounding, then an exact scaling).
-  __extension__ typedef __int128 i128;
-  std::mt19937_64 rng(3);
-  for (const int s : {-1000, -60, -30, 0, 40, 900}) {
-    for (int rep = 0; rep < 50; ++rep) {
-      const int n = 1 + static_cast<int>(rng() % 200);
-      std::vector<double> x;
-      i128 exact = 0;
-      for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::int64_t>(rng() >> 4) - (std::int64_t{1} << 59);  // |k| < 2^59
-        const std::int64_t k53 = k >> 6;  // 53 significant bits: the term k53 2^s is a double
-        exact += k53;
-        x.push_back(std::ldexp(static_cast<double>(k53), s));
-      }
-      const double want = std::ldexp(static_cast<double>(exact), s);
-      CAPTURE(s);
-      CAPTURE(n);
-      CHECK(same_bits(sum_of(x), want));
-    }
-  }
-}
 
 TEST_CASE("exact sum: terms over 60 binades and both signs, against their 128-bit integer sum") {
   // Terms k_i 2^(s_i + S), |k_i| < 2^53, s_i in [0, 60]: Σ k_i 2^s_i is an integer below
