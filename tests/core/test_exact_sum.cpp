@@ -1,8 +1,7 @@
 // core/exact_sum.hpp: the sum against exact references (integers times powers of two,
 // summed in 128 bits and converted once; cancellations and ties whose correctly rounded
 // result is known), its independence of order and grouping, the combination of accumulators
-// through their words
-// (as a sum over processes adds them), and non-finite terms.
+// through their words (as a sum over processes adds them), and non-finite terms.
 #include <doctest/doctest.h>
 
 #include <algorithm>
