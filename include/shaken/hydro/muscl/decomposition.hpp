@@ -73,15 +73,7 @@ void SHAKEN_MUSCL::column_faces() {
     const int c = A == 0 ? q * counts[1] + o : o * counts[1] + q;
     return cols_[static_cast<std::size_t>(c)].base;
   };
-  LB arrays{};  // the grid's arrays themselves (smoothing may have swapped them: taken here)
-  arrays.buf[LB::kN] = cf_.n.data();
-  for (int b = 0; b < D; ++b) arrays.buf[LB::kU + b] = cf_.u[b].data();
-  arrays.buf[LB::kT] = cf_.T.data();
-  arrays.buf[LB::kMu] = cf_.mu.data();
-  arrays.buf[LB::kLam] = cf_.lam.data();
-  arrays.buf[LB::kKap] = cf_.kap.data();
-  for (int b = 0; b < D; ++b)
-    for (int c = 0; c < D; ++c) arrays.grad[b][c] = cf_.grad[b][c].data();
+  const LB arrays = cell_view(0);  // (smoothing may have swapped the arrays: taken here)
   const int len = blk.extent(A), lines = blk.extent(O);
   const int pieces = lines >= team_.size() ? 1 : team_.size();
   const bool reuse = pieces == 1 && blk.begin[A] == 0 && blk.end[A] == m;  // face m is face 0

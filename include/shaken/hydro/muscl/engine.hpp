@@ -281,6 +281,22 @@ class MusclEngine {
     }
   }
   void fill_wall_buffers(LineScratch<D>& w, std::size_t start);
+  /// The face kernel's view of the grid's cell arrays from index `at` (the slots that
+  /// LineBuffers names; no fluxes): at 0 for the horizontal faces, at a column's first cell
+  /// for its vertical line.
+  LB cell_view(std::size_t at) const noexcept {
+    LB v{};
+    v.buf[LB::kN] = cf_.n.data() + at;
+    for (int b = 0; b < D; ++b) v.buf[LB::kU + b] = cf_.u[b].data() + at;
+    v.buf[LB::kT] = cf_.T.data() + at;
+    v.buf[LB::kMu] = cf_.mu.data() + at;
+    v.buf[LB::kLam] = cf_.lam.data() + at;
+    v.buf[LB::kKap] = cf_.kap.data() + at;
+    if constexpr (D > 1)
+      for (int b = 0; b < D; ++b)
+        for (int c = 0; c < D; ++c) v.grad[b][c] = cf_.grad[b][c].data() + at;
+    return v;
+  }
   /// The vertical line of the column at `start`: its faces, the walls, the divergence.
   template <DivergenceInto Into>
   void line(LineScratch<D>& w, std::size_t start);

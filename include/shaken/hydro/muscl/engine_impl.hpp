@@ -285,19 +285,13 @@ void SHAKEN_MUSCL::fill_wall_buffers(LineScratch<D>& w, std::size_t start) {
     o[8] = sg * x[m - 1];
     o[9] = sg * x[m - 2];
   };
-  const Array* srcs[LB::nbuf];
-  srcs[LB::kN] = &cf_.n;
-  for (int b = 0; b < D; ++b) srcs[LB::kU + b] = &cf_.u[b];
-  srcs[LB::kT] = &cf_.T;
-  srcs[LB::kMu] = &cf_.mu;
-  srcs[LB::kLam] = &cf_.lam;
-  srcs[LB::kKap] = &cf_.kap;
+  const LB src = cell_view(start);
   for (int s = 0; s < LB::nbuf; ++s)
-    ends(srcs[s]->data() + start, w.buf[static_cast<std::size_t>(s)].data(), s == LB::kU + vz ? -1.0 : 1.0);
+    ends(src.buf[s], w.buf[static_cast<std::size_t>(s)].data(), s == LB::kU + vz ? -1.0 : 1.0);
   if constexpr (D > 1)
     for (int b = 0; b < D; ++b)
       for (int c = 0; c < D - 1; ++c)
-        ends(cf_.grad[b][c].data() + start, w.gbuf[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)].data(),
+        ends(src.grad[b][c], w.gbuf[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)].data(),
              b == vz ? -1.0 : 1.0);
 }
 
@@ -312,15 +306,7 @@ void SHAKEN_MUSCL::line(LineScratch<D>& w, std::size_t start) {
   // jf - 2 of a view that starts at the column's first cell); the two at each wall read
   // ghosts, from the ends copied with them (fill_wall_buffers).
   static constexpr std::size_t unused[4] = {};
-  LB in = w.line_view();  // the column's cells themselves
-  in.buf[LB::kN] = cf_.n.data() + start;
-  for (int b = 0; b < D; ++b) in.buf[LB::kU + b] = cf_.u[b].data() + start;
-  in.buf[LB::kT] = cf_.T.data() + start;
-  in.buf[LB::kMu] = cf_.mu.data() + start;
-  in.buf[LB::kLam] = cf_.lam.data() + start;
-  in.buf[LB::kKap] = cf_.kap.data() + start;
-  for (int b = 0; b < D; ++b)
-    for (int c = 0; c < D - 1; ++c) in.grad[b][c] = cf_.grad[b][c].data() + start;
+  LB in = cell_view(start);  // the column's cells themselves
   for (int f = 0; f < nf; ++f) in.flux[f] = flux[static_cast<std::size_t>(f)].data() + 2;
   call_faces<vz>(in, unused, 0, m - 3, h);
   fill_wall_buffers(w, start);
